@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.16)
+
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/ictl/version.hpp" _ictl_version_line
+     REGEX "#define ICTL_VERSION_STRING")
+string(REGEX REPLACE ".*\"([0-9.]+)\".*" "\\1" _ictl_version "${_ictl_version_line}")
+project(ictl VERSION ${_ictl_version} LANGUAGES CXX
+        DESCRIPTION "Interaction controllers for robot manipulators (header-only, Eigen)")
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_ictl_top ON)
+else()
+  set(_ictl_top OFF)
+endif()
+option(ICTL_BUILD_TESTS "Build the GoogleTest suite" ${_ictl_top})
+option(ICTL_BUILD_EXAMPLES "Build the example and reproduction programs" ${_ictl_top})
+option(ICTL_BUILD_BENCHMARKS "Build the Google Benchmark programs (if benchmark is found)" ${_ictl_top})
+option(ICTL_WERROR "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# --- The library: headers only -----------------------------------------------------------------
+include(GNUInstallDirs)
+add_library(ictl INTERFACE)
+add_library(ictl::ictl ALIAS ictl)
+target_include_directories(ictl INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ictl INTERFACE Eigen3::Eigen)
+target_compile_features(ictl INTERFACE cxx_std_17)
+
+# --- Install and package config ----------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+set(ICTL_CMAKE_DIR "${CMAKE_INSTALL_DATADIR}/cmake/ictl")  # header-only: architecture independent
+install(TARGETS ictl EXPORT ictlTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT ictlTargets NAMESPACE ictl:: DESTINATION ${ICTL_CMAKE_DIR})
+configure_package_config_file(cmake/ictlConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake" INSTALL_DESTINATION ${ICTL_CMAKE_DIR})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ictlConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/ictlConfigVersion.cmake"
+        DESTINATION ${ICTL_CMAKE_DIR})
+
+# --- Project's own programs ----------------------------------------------------------------------
+add_library(ictl_warnings INTERFACE)
+target_compile_options(ictl_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${ICTL_WERROR}>:-Werror>)
+
+if(ICTL_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(ICTL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ICTL_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "ictl: Google Benchmark not found, benchmarks skipped (apt-get install libbenchmark-dev)")
+  endif()
+endif()

@@ -1,0 +1,1 @@
+# Benchmarks are added by the performance work; this folder holds them.

@@ -1,0 +1,176 @@
+// Runs the paper scenarios and writes <out>/<scenario>.csv per the output contract, then prints a
+// short summary of each run. No control math lives here: it picks a scenario, runs it, logs it.
+//
+//   ictl_reproduce [--out DIR] [--step H] [--duration T] [--clip | --no-clip] [--no-friction]
+//                  [--ring-phase RAD] [--potential pd|tanh] [--suffix S] [all | SCENARIO...]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ictl/io/csv.hpp"
+#include "ictl/scenarios/impedance.hpp"
+
+namespace {
+
+struct Options {
+  std::string out = "results";
+  std::string suffix;
+  std::optional<double> step;
+  std::optional<double> duration;
+  std::optional<bool> clip;
+  bool no_friction = false;
+  std::optional<double> ring_phase;
+  std::optional<std::string> potential;
+};
+
+[[noreturn]] void usage(const char* msg) {
+  std::cerr << "ictl_reproduce: " << msg << "\n"
+            << "usage: ictl_reproduce [--out DIR] [--step H] [--duration T] [--clip|--no-clip]\n"
+            << "                      [--no-friction] [--ring-phase RAD] [--potential pd|tanh]\n"
+            << "                      [--suffix S] [all | impedance_t1_lissajous | impedance_t2_ring]\n";
+  std::exit(2);
+}
+
+double number(const std::string& flag, const char* text) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v)) {
+    usage((flag + " needs a finite number").c_str());
+  }
+  return v;
+}
+
+void apply(const Options& o, ictl::scenarios::ImpedanceScenario& s) {
+  if (o.step) s.step = *o.step;
+  if (o.duration) s.duration = *o.duration;
+  if (o.clip) s.clip_torque = *o.clip;
+  if (o.no_friction) s.friction = false;
+  if (o.ring_phase && s.path == ictl::scenarios::ImpedanceScenario::Path::ring) {
+    s.phase = *o.ring_phase;
+  }
+  if (o.potential) {
+    s.potential = *o.potential == "tanh" ? ictl::scenarios::ImpedanceScenario::PotentialKind::tanh
+                                         : ictl::scenarios::ImpedanceScenario::PotentialKind::pd;
+  }
+}
+
+// Runs one impedance scenario, writes its CSV and prints its summary.
+void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
+  apply(o, s);
+  const std::string path = (std::filesystem::path(o.out) / (s.name + o.suffix + ".csv")).string();
+  ictl::CsvWriter csv(path);
+
+  const double tail_start = s.duration - 1.0;  // summary window: the last second
+  double xi_tail = 0, xt_tail = 0, u_peak1 = 0, u_peak2 = 0, tau_peak1 = 0, tau_peak2 = 0;
+  double fe_min = INFINITY, fe_max = 0, V0 = 0, Vend = 0;
+  std::size_t contact = 0, rows = 0, faults = 0;
+  ictl::Vector<double, 5> thd{};
+  ictl::Vector<double, 2> thk{};
+
+  ictl::scenarios::run(s, [&](const auto& loop, const auto& sig) {
+    auto& row = csv.begin_row();
+    loop.record(sig, row);
+    const double V = loop.controller().lyapunov(sig.output, sig.controller_state,
+                                                loop.plant().dynamic_parameters(),
+                                                loop.plant().kinematic_parameters());
+    row.add("V", V);
+    csv.end_row();
+
+    ++rows;
+    if (sig.t == 0) V0 = V;
+    Vend = V;
+    u_peak1 = std::max(u_peak1, std::abs(sig.output.u(0)));
+    u_peak2 = std::max(u_peak2, std::abs(sig.output.u(1)));
+    tau_peak1 = std::max(tau_peak1, std::abs(sig.tau(0)));
+    tau_peak2 = std::max(tau_peak2, std::abs(sig.tau(1)));
+    faults += sig.output.status != ictl::ControlStatus::ok;
+    const double fe = sig.measurement.fe.norm();
+    if (fe > 0) ++contact;
+    if (sig.t >= 1.0) {  // after the initial transient
+      fe_min = std::min(fe_min, fe);
+      fe_max = std::max(fe_max, fe);
+    }
+    if (sig.t >= tail_start) {
+      xi_tail = std::max(xi_tail, sig.output.xi.norm());
+      xt_tail = std::max(xt_tail, (sig.reference.x - sig.measurement.x).norm());
+    }
+    thd = sig.controller_state.theta_d_hat();
+    thk = sig.controller_state.theta_k_hat();
+  });
+  csv.close();
+
+  std::printf("%s%s: %.1f s at h = %g s, %s, friction %s, torque %s\n", s.name.c_str(),
+              o.suffix.c_str(), s.duration, s.step,
+              s.potential == ictl::scenarios::ImpedanceScenario::PotentialKind::pd ? "PD" : "Tanh(P)D",
+              s.friction ? "on" : "off", s.clip_torque ? "clipped at (150, 15) N m" : "not clipped");
+  std::printf("  last 1 s: max |xi~| = %.3g m, max |x_d - x| = %.3g m\n", xi_tail, xt_tail);
+  std::printf("  peak |u| = (%.4g, %.4g) N m, peak |tau| = (%.4g, %.4g) N m\n", u_peak1, u_peak2,
+              tau_peak1, tau_peak2);
+  std::printf("  final theta_k^ = (%.4f, %.4f) m [true 0.45, 0.45]\n", thk(0), thk(1));
+  std::printf("  final theta_d^ = (%.4f, %.4f, %.4f, %.3f, %.4f)\n", thd(0), thd(1), thd(2), thd(3),
+              thd(4));
+  std::printf("  V(0) = %.4g, V(end) = %.4g\n", V0, Vend);
+  if (s.path == ictl::scenarios::ImpedanceScenario::Path::ring) {
+    std::printf("  contact in %.1f%% of samples; |f_e| for t >= 1 s in [%.3g, %.3g] N\n",
+                100.0 * static_cast<double>(contact) / static_cast<double>(rows), fe_min, fe_max);
+  }
+  if (faults) std::printf("  controller faults: %zu samples\n", faults);
+  std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  std::vector<std::string> names;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) usage((a + " needs a value").c_str());
+      return argv[++i];
+    };
+    if (a == "--out") o.out = value();
+    else if (a == "--suffix") o.suffix = value();
+    else if (a == "--step") o.step = number(a, value());
+    else if (a == "--duration") o.duration = number(a, value());
+    else if (a == "--clip") o.clip = true;
+    else if (a == "--no-clip") o.clip = false;
+    else if (a == "--no-friction") o.no_friction = true;
+    else if (a == "--ring-phase") o.ring_phase = number(a, value());
+    else if (a == "--potential") {
+      o.potential = value();
+      if (*o.potential != "pd" && *o.potential != "tanh") usage("--potential is pd or tanh");
+    } else if (a == "-h" || a == "--help") usage("help");
+    else if (!a.empty() && a[0] == '-') usage(("unknown option " + a).c_str());
+    else names.push_back(a);
+  }
+
+  const std::map<std::string, std::function<void()>> scenarios = {
+      {"impedance_t1_lissajous", [&] { run_impedance(ictl::scenarios::impedance_t1_lissajous(), o); }},
+      {"impedance_t2_ring", [&] { run_impedance(ictl::scenarios::impedance_t2_ring(), o); }},
+  };
+  if (names.empty() || (names.size() == 1 && names[0] == "all")) {
+    names.clear();
+    for (const auto& kv : scenarios) names.push_back(kv.first);
+  }
+  try {
+    std::filesystem::create_directories(o.out);
+    for (const auto& n : names) {
+      const auto it = scenarios.find(n);
+      if (it == scenarios.end()) usage(("unknown scenario " + n).c_str());
+      it->second();
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "ictl_reproduce: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,313 @@
+// Adaptive impedance control with kinematic and dynamic parametric uncertainty, [AI] (16)-(19), (25):
+//
+//   tau = M0^(q) J^^-1(q) [a - d/dt(J^) qd] + C^(q, qd) qd + g^(q) + J^T^(q) f_e + delta_M,
+//   a   = xdd_d - xdd_fe + M_d^-1 [grad U_P(xi~) + K_D zeta^],        delta_M = [M^(q) - M0^(q)] qdd,
+//   d/dt theta_d^ = Gamma_d Phi_d^T M_d (xi~ + zeta^),                                    (17)
+//   d/dt theta_k^ = Gamma_k [Phi_e^T M_d (xi~ + zeta^) - W_k^T Lambda_k (W_k theta_k^ - z)],  (18)
+//
+// with xi~ = x_d - x - x_fe (10), x_fe = [s^2 M_d + s B_d + K_d]^-1 f_e (11), zeta^ = xd_d - J^ qd -
+// xd_fe, z = [lambda/(lambda + s)] xd and W_k = [lambda/(lambda + s)] Y_k (5), Phi_d = J^ M0^-1 Y_d,
+// Phi_e = J^ M0^-1 Y_e. Hats are the model evaluated at the current estimates; M0^ at theta_d^(0).
+//
+// qdd is the filtered estimate alpha = [s/(lambda_a s + 1)] qd of [AI] Section 5 by default, or the
+// measured acceleration (the idealised loop of the stability proof).
+//
+// d/dt(J^) qd is the total time derivative of the estimated task velocity J(q, theta_k^) qd at fixed
+// qd: (dJ/dq qd) qd at theta_k^ plus Y_k(q, qd) d/dt theta_k^ (J is linear in theta_k). Both terms
+// are needed for the closed loop (28a) of the proof, and the second is available without qdd
+// because (18) does not depend on it.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "ictl/controllers/potentials.hpp"
+#include "ictl/core/types.hpp"
+#include "ictl/core/validate.hpp"
+
+namespace ictl {
+
+/// Controller state of the adaptive impedance law: estimates and every filter state, packed in one
+/// fixed-size vector so the simulator's integrator advances it together with the plant.
+template <typename Scalar, int N, int M, int R, int P>
+class AdaptiveImpedanceState : public Vector<Scalar, P + R + 3 * M + M * R + N> {
+ public:
+  static constexpr int kThetaD = 0;             ///< theta_d^ (p)
+  static constexpr int kThetaK = kThetaD + P;   ///< theta_k^ (r)
+  static constexpr int kXfe = kThetaK + R;      ///< x_fe, output of F(s) (m)
+  static constexpr int kXdFe = kXfe + M;        ///< d/dt x_fe (m)
+  static constexpr int kW = kXdFe + M;          ///< w = [lambda/(lambda + s)] x, so z = lambda (x - w)
+  static constexpr int kWk = kW + M;            ///< W_k, column-major (m x r)
+  static constexpr int kVa = kWk + M * R;       ///< v = [1/(lambda_a s + 1)] qd, so alpha = (qd - v)/lambda_a
+  static constexpr int kSize = kVa + N;
+
+  using Base = Vector<Scalar, kSize>;
+  using WkMatrix = Matrix<Scalar, M, R>;
+
+  AdaptiveImpedanceState() : Base(Base::Zero()) {}
+  template <typename Derived>
+  AdaptiveImpedanceState(const Eigen::MatrixBase<Derived>& other) : Base(other) {}  // NOLINT
+  template <typename Derived>
+  AdaptiveImpedanceState& operator=(const Eigen::MatrixBase<Derived>& other) {
+    Base::operator=(other);
+    return *this;
+  }
+
+  auto theta_d_hat() { return this->template segment<P>(kThetaD); }
+  auto theta_d_hat() const { return this->template segment<P>(kThetaD); }
+  auto theta_k_hat() { return this->template segment<R>(kThetaK); }
+  auto theta_k_hat() const { return this->template segment<R>(kThetaK); }
+  auto x_fe() { return this->template segment<M>(kXfe); }
+  auto x_fe() const { return this->template segment<M>(kXfe); }
+  auto xd_fe() { return this->template segment<M>(kXdFe); }
+  auto xd_fe() const { return this->template segment<M>(kXdFe); }
+  auto w() { return this->template segment<M>(kW); }
+  auto w() const { return this->template segment<M>(kW); }
+  Eigen::Map<WkMatrix> W_k() { return Eigen::Map<WkMatrix>(this->data() + kWk); }
+  Eigen::Map<const WkMatrix> W_k() const { return Eigen::Map<const WkMatrix>(this->data() + kWk); }
+  auto v_a() { return this->template segment<N>(kVa); }
+  auto v_a() const { return this->template segment<N>(kVa); }
+};
+
+/// Where the law's joint acceleration comes from.
+enum class AccelerationSource {
+  filtered,  ///< alpha = [s/(lambda_a s + 1)] qd, [AI] Section 5
+  measured   ///< Measurement::qdd, as the proof of Proposition 1 assumes
+};
+
+/// Gains of the adaptive impedance law. Diagonal gain matrices are given by their diagonals.
+template <typename Scalar, int M, int R, int P>
+struct AdaptiveImpedanceGains {
+  Vector<Scalar, M> M_d;       ///< desired inertia of (11), also the weight of (17)-(19)
+  Vector<Scalar, M> B_d;       ///< desired damping of (11)
+  Vector<Scalar, M> K_d;       ///< desired stiffness of (11)
+  Vector<Scalar, M> K_D;       ///< derivative gain of (19)
+  Vector<Scalar, P> Gamma_d;   ///< adaptation gain of (17)
+  Vector<Scalar, R> Gamma_k;   ///< adaptation gain of (18)
+  Vector<Scalar, M> Lambda_k;  ///< weight of the kinematic prediction error in (18)
+  Scalar lambda{};             ///< cut-off of the filters (5) [rad/s]
+  Scalar lambda_a{};           ///< time constant of the acceleration filter [s]
+};
+
+/// The adaptive impedance controller of [AI], for any model providing the parameterised kinematics,
+/// dynamics and regressors of Properties 1, 3 and 4 (see ictl::TwoLinkArm).
+template <class Model, class Potential = PdPotential<typename Model::Scalar, Model::kTaskDim>>
+class AdaptiveImpedanceController {
+ public:
+  using Scalar = typename Model::Scalar;
+  static constexpr int N = Model::kDof;
+  static constexpr int M = Model::kTaskDim;
+  static constexpr int R = Model::kKinParams;
+  static constexpr int P = Model::kDynParams;
+  static_assert(N == M, "the law inverts J^, so the task dimension must equal the joint count");
+
+  using JointVector = Vector<Scalar, N>;
+  using JointMatrix = Matrix<Scalar, N, N>;
+  using TaskVector = Vector<Scalar, M>;
+  using JacobianType = Matrix<Scalar, M, N>;
+  using KinParams = typename Model::KinParams;
+  using DynParams = typename Model::DynParams;
+  using State = AdaptiveImpedanceState<Scalar, N, M, R, P>;
+  using MeasurementType = Measurement<Scalar, N, M>;
+  using Reference = TaskReference<Scalar, M>;
+  static constexpr int kStateSize = State::kSize;
+
+  using Gains = AdaptiveImpedanceGains<Scalar, M, R, P>;
+
+
+  /// Everything one evaluation produces; `state_dot` is d/dt of the controller state.
+  struct Output {
+    JointVector u = JointVector::Zero();  ///< commanded joint torque tau of (16)
+    State state_dot;
+    TaskVector xi = TaskVector::Zero();    ///< impedance error xi~ (10)
+    TaskVector zeta = TaskVector::Zero();  ///< zeta^, estimate of d/dt xi~
+    JointVector qdd_used = JointVector::Zero();  ///< alpha or the measured qdd
+    ControlStatus status = ControlStatus::ok;
+  };
+
+  /// \param potential U_P of (19): PdPotential (34) or TanhPotential (Remark 1)
+  /// \param gains     K_D, M_d, B_d, K_d, Gamma_d, Gamma_k, Lambda_k, lambda, lambda_a
+  /// \param theta_d0  theta_d^(0); M0^ is the model's inertia at it and must be positive definite
+  /// \param theta_k0  theta_k^(0)
+  /// \throws std::invalid_argument naming the violated condition: positive definite diagonal gains,
+  ///         (12) b_di >= sqrt(4 k_di m_di), (20) min k_Di > max m_di, M0^ > 0, lambda, lambda_a > 0.
+  AdaptiveImpedanceController(const Potential& potential, const Gains& gains,
+                              const DynParams& theta_d0, const KinParams& theta_k0,
+                              AccelerationSource acceleration = AccelerationSource::filtered)
+      : potential_(potential),
+        gains_(gains),
+        theta_d0_(theta_d0),
+        theta_k0_(theta_k0),
+        acceleration_(acceleration) {
+    validate();
+    inv_M_d_ = gains_.M_d.cwiseInverse();
+  }
+
+  const Gains& gains() const { return gains_; }
+  const Potential& potential() const { return potential_; }
+  const DynParams& initial_dynamic_estimate() const { return theta_d0_; }
+  const KinParams& initial_kinematic_estimate() const { return theta_k0_; }
+  AccelerationSource acceleration_source() const { return acceleration_; }
+
+  /// Controller state at the first tick: initial estimates, filters at rest on the first measurement
+  /// (z(0) = 0, W_k(0) = 0, x_fe(0) = 0, alpha(0) = 0).
+  State initial_state(const MeasurementType& m) const {
+    State s;
+    s.theta_d_hat() = theta_d0_;
+    s.theta_k_hat() = theta_k0_;
+    s.w() = m.x;
+    s.v_a() = m.qd;
+    return s;
+  }
+
+  /// The law and the derivative of its state, in one pass. Never throws, never allocates.
+  Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
+    Output out;
+    const typename Model::Trig trig = Model::trig(m.q);
+    const KinParams thk = s.theta_k_hat();
+    const DynParams thd = s.theta_d_hat();
+
+    // Impedance filter (11): M_d xdd_fe + B_d xd_fe + K_d x_fe = f_e.
+    const TaskVector x_fe = s.x_fe();
+    const TaskVector xd_fe = s.xd_fe();
+    const TaskVector xdd_fe =
+        inv_M_d_.cwiseProduct(m.fe - gains_.B_d.cwiseProduct(xd_fe) - gains_.K_d.cwiseProduct(x_fe));
+
+    const JacobianType Jh = Model::jacobian(trig, thk);
+    const JointMatrix M0 = Model::inertia(trig, theta_d0_);
+    const JointMatrix M0_inv = M0.inverse();
+
+    out.xi = ref.x - m.x - x_fe;                   // (10)
+    out.zeta = ref.xd - Jh * m.qd - xd_fe;         // zeta^ = xd_d - xd^ - xd_fe
+    const TaskVector a = ref.xdd - xdd_fe +
+                         inv_M_d_.cwiseProduct(potential_.gradient(out.xi) +
+                                               gains_.K_D.cwiseProduct(out.zeta));  // (19)
+
+    const JointVector v_a = s.v_a();
+    out.qdd_used = acceleration_ == AccelerationSource::filtered
+                       ? JointVector((m.qd - v_a) / gains_.lambda_a)
+                       : m.qdd;
+
+    // Adaptation laws (17)-(18).
+    const Matrix<Scalar, M, N> JM0_inv = Jh * M0_inv;
+    const Matrix<Scalar, M, P> Phi_d = JM0_inv * Model::dynamic_regressor(trig, m.qd, out.qdd_used);
+    const Matrix<Scalar, M, R> Phi_e = JM0_inv * Model::contact_regressor(trig, m.fe);
+    const TaskVector weighted = gains_.M_d.cwiseProduct(out.xi + out.zeta);
+    const typename State::WkMatrix Wk = s.W_k();
+    const TaskVector z = gains_.lambda * (m.x - s.w());  // (5) from measured position
+    const DynParams thd_dot = gains_.Gamma_d.cwiseProduct(Phi_d.transpose() * weighted);
+    const KinParams thk_dot = gains_.Gamma_k.cwiseProduct(
+        Phi_e.transpose() * weighted -
+        Wk.transpose() * gains_.Lambda_k.cwiseProduct(Wk * thk - z));
+
+    // d/dt(J^) qd, total derivative (see the header comment).
+    const Matrix<Scalar, M, R> Yk = Model::kinematic_regressor(trig, m.qd);
+    const TaskVector Jhdot_qd = Model::jacobian_dot_qdot(trig, m.qd, thk) + Yk * thk_dot;
+
+    // (16) with delta_M of (25).
+    const Eigen::PartialPivLU<Matrix<Scalar, M, N>> Jh_lu(Jh);
+    const Scalar det = Jh_lu.determinant();
+    if (!(std::abs(det) > kSingularDeterminant * thk.prod())) {
+      return fault(ControlStatus::singular_jacobian, out);
+    }
+    const JointMatrix Mh = Model::inertia(trig, thd);
+    out.u = M0 * Jh_lu.solve(a - Jhdot_qd) + Model::coriolis(trig, m.qd, thd) +
+            Model::gravity(trig, thd) + Jh.transpose() * m.fe + (Mh - M0) * out.qdd_used;
+
+    State& d = out.state_dot;
+    d.theta_d_hat() = thd_dot;
+    d.theta_k_hat() = thk_dot;
+    d.x_fe() = xd_fe;
+    d.xd_fe() = xdd_fe;
+    d.w() = z;  // d/dt w = lambda (x - w)
+    d.W_k() = gains_.lambda * (Yk - Wk);
+    d.v_a() = out.qdd_used;  // d/dt v = (qd - v)/lambda_a = alpha
+    if (acceleration_ == AccelerationSource::measured) {
+      d.v_a().setZero();
+    }
+    if (!out.u.allFinite() || !d.allFinite()) {
+      return fault(ControlStatus::non_finite, out);
+    }
+    return out;
+  }
+
+  /// The commanded torque alone.
+  JointVector compute(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
+    return evaluate(m, ref, s).u;
+  }
+
+  /// Log columns of this controller (output contract): xi, thd, thk, then x_fe, alpha and status.
+  template <class Row>
+  void record(const Output& out, const State& s, Row& row) const {
+    row.add("xi", out.xi);
+    row.add("thd", s.theta_d_hat());
+    row.add("thk", s.theta_k_hat());
+    row.add("xfe", s.x_fe());
+    row.add("alpha", out.qdd_used);
+    row.add("status", static_cast<double>(static_cast<int>(out.status)));
+  }
+
+  /// V of (31), given an evaluation at state s and the true parameters (for analysis and tests).
+  Scalar lyapunov(const Output& out, const State& s, const DynParams& theta_d,
+                  const KinParams& theta_k) const {
+    const TaskVector& xi = out.xi;
+    const TaskVector& zeta = out.zeta;
+    const DynParams ed = theta_d - s.theta_d_hat();
+    const KinParams ek = theta_k - s.theta_k_hat();
+    const Scalar quad = xi.dot(gains_.K_D.cwiseProduct(xi)) +
+                        Scalar(2) * xi.dot(gains_.M_d.cwiseProduct(zeta)) +
+                        zeta.dot(gains_.M_d.cwiseProduct(zeta));
+    return Scalar(0.5) * (quad + ed.dot(ed.cwiseQuotient(gains_.Gamma_d)) +
+                          ek.dot(ek.cwiseQuotient(gains_.Gamma_k))) +
+           potential_.value(xi);
+  }
+
+ private:
+  // |det J^| below this fraction of prod(theta_k^) (for the 2-link arm, |sin q2|) is treated as singular.
+  static constexpr Scalar kSingularDeterminant = Scalar(1e-9);
+
+  static Output fault(ControlStatus status, Output& out) {
+    out.u.setZero();
+    out.state_dot.setZero();
+    out.status = status;
+    return out;
+  }
+
+  void validate() const {
+    constexpr const char* where = "ictl::AdaptiveImpedanceController";
+    detail::require_positive_diagonal(where, "M_d", gains_.M_d);
+    detail::require_positive_diagonal(where, "B_d", gains_.B_d);
+    detail::require_positive_diagonal(where, "K_d", gains_.K_d);
+    detail::require_positive_diagonal(where, "K_D", gains_.K_D);
+    detail::require_positive_diagonal(where, "Gamma_d", gains_.Gamma_d);
+    detail::require_positive_diagonal(where, "Gamma_k", gains_.Gamma_k);
+    detail::require_positive_diagonal(where, "Lambda_k", gains_.Lambda_k);
+    detail::require_positive(where, "lambda", gains_.lambda);
+    detail::require_positive(where, "lambda_a", gains_.lambda_a);
+    for (int i = 0; i < M; ++i) {
+      const Scalar bound = std::sqrt(Scalar(4) * gains_.K_d(i) * gains_.M_d(i));
+      if (!(gains_.B_d(i) >= bound)) {
+        detail::fail(where, ": condition (12) b_di >= sqrt(4 k_di m_di) fails for i = ", i + 1,
+                     ": b_d", i + 1, " = ", gains_.B_d(i), " < sqrt(4 * ", gains_.K_d(i), " * ",
+                     gains_.M_d(i), ") = ", bound);
+      }
+    }
+    const Scalar kd_min = gains_.K_D.minCoeff();
+    const Scalar md_max = gains_.M_d.maxCoeff();
+    if (!(kd_min > md_max)) {
+      detail::fail(where, ": condition (20) min_i k_Di > max_i m_di fails: min k_D = ", kd_min,
+                   " <= max m_d = ", md_max);
+    }
+    Model::validate(theta_k0_, theta_d0_, where, "theta_k^(0)", "theta_d^(0)");
+  }
+
+  Potential potential_;
+  Gains gains_;
+  DynParams theta_d0_;
+  KinParams theta_k0_;
+  AccelerationSource acceleration_;
+  TaskVector inv_M_d_;
+};
+
+}  // namespace ictl

@@ -1,0 +1,173 @@
+// A plant, a controller with its own state, an environment and a reference, closed into one ODE
+// over the packed state X = [q; qd; controller state]. One integrator advances all of it, so every
+// RK4 stage sees a consistent plant/controller pair. Knows nothing about any particular paper.
+#pragma once
+
+#include <limits>
+
+#include <Eigen/LU>
+
+#include "ictl/core/types.hpp"
+#include "ictl/core/validate.hpp"
+#include "ictl/sim/forward_dynamics.hpp"
+
+namespace ictl {
+
+template <class Model, class Controller, class Environment, class Trajectory>
+class ClosedLoop {
+ public:
+  using Scalar = typename Model::Scalar;
+  static constexpr int N = Model::kDof;
+  static constexpr int M = Model::kTaskDim;
+  static constexpr int NC = Controller::kStateSize;
+  static constexpr int kStateSize = 2 * N + NC;
+
+  using JointVector = Vector<Scalar, N>;
+  using TaskVector = Vector<Scalar, M>;
+  using State = Vector<Scalar, kStateSize>;
+  using ControllerState = typename Controller::State;
+  using ControllerOutput = typename Controller::Output;
+  using MeasurementType = Measurement<Scalar, N, M>;
+  using Reference = TaskReference<Scalar, M>;
+
+  struct Options {
+    /// Actuator limits T_i: tau_i = T_i sat(u_i / T_i). Infinite (the default) means no clipping.
+    JointVector torque_limit = JointVector::Constant(std::numeric_limits<Scalar>::infinity());
+    /// Feed the plant's true qdd to the controller, as the stability proofs assume. The command must
+    /// then be affine in qdd; the loop solves the algebraic loop this closes. Needs a plant without
+    /// Coulomb friction and without torque limits.
+    bool measured_acceleration = false;
+  };
+
+  /// Every signal of the loop at one instant, computed once and shared by derivative() and logging.
+  struct Signals {
+    Scalar t{};
+    MeasurementType measurement;  ///< what the controller saw (q, qd, x, f_e[, qdd])
+    Reference reference;
+    ControllerState controller_state;
+    ControllerOutput output;     ///< the controller's evaluation, output.u the command
+    JointVector tau;             ///< torque after the actuator limits
+    JointVector qdd;             ///< plant acceleration
+    TaskVector xdot;             ///< end-effector velocity J qd
+  };
+
+  ClosedLoop(const Model& plant, const Controller& controller, const Environment& environment,
+             const Trajectory& trajectory, const Options& options = Options())
+      : plant_(plant),
+        controller_(controller),
+        environment_(environment),
+        trajectory_(trajectory),
+        options_(options) {
+    constexpr const char* where = "ictl::ClosedLoop";
+    for (int i = 0; i < N; ++i) {
+      if (std::isnan(options_.torque_limit(i)) || !(options_.torque_limit(i) > 0)) {
+        detail::fail(where, ": torque_limit[", i + 1, "] = ", options_.torque_limit(i),
+                     " must be > 0 (infinity for none)");
+      }
+    }
+    if (options_.measured_acceleration) {
+      if (plant_.friction().has_coulomb()) {
+        detail::fail(where, ": measured_acceleration needs a plant without Coulomb friction");
+      }
+      if (options_.torque_limit.allFinite()) {
+        detail::fail(where, ": measured_acceleration needs infinite torque limits");
+      }
+    }
+  }
+
+  const Model& plant() const { return plant_; }
+  const Controller& controller() const { return controller_; }
+  const Environment& environment() const { return environment_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+  const Options& options() const { return options_; }
+
+  /// Packed state at t = 0 from the plant's initial joint state; the controller starts from its
+  /// own initial state for the first measurement.
+  State initial_state(const JointVector& q0, const JointVector& qd0) const {
+    State X;
+    X.template head<N>() = q0;
+    X.template segment<N>(N) = qd0;
+    const auto trig = Model::trig(q0);
+    MeasurementType m;
+    m.q = q0;
+    m.qd = qd0;
+    m.x = plant_.position(trig);
+    m.fe = environment_.force(m.x, plant_.jacobian(trig) * qd0);
+    X.template tail<NC>() = controller_.initial_state(m);
+    return X;
+  }
+
+  Signals signals(Scalar t, const State& X) const {
+    Signals s;
+    s.t = t;
+    MeasurementType& m = s.measurement;
+    m.q = X.template head<N>();
+    m.qd = X.template segment<N>(N);
+    s.controller_state = X.template tail<NC>();
+    const auto trig = Model::trig(m.q);
+    const auto J = plant_.jacobian(trig);
+    m.x = plant_.position(trig);
+    s.xdot = J * m.qd;
+    m.fe = environment_.force(m.x, s.xdot);
+    s.reference = trajectory_.at(t);
+
+    if (!options_.measured_acceleration) {
+      s.output = controller_.evaluate(m, s.reference, s.controller_state);
+      s.tau = saturate(s.output.u);
+      s.qdd = forward_dynamics(plant_, trig, m.qd, s.tau, m.fe);
+      return s;
+    }
+
+    // u(qdd) = u0 + D qdd; solve M qdd + h = u(qdd) for the plant's qdd.
+    m.qdd.setZero();
+    const JointVector u0 = controller_.evaluate(m, s.reference, s.controller_state).u;
+    Matrix<Scalar, N, N> D;
+    for (int i = 0; i < N; ++i) {
+      m.qdd = JointVector::Unit(i);
+      D.col(i) = controller_.evaluate(m, s.reference, s.controller_state).u - u0;
+    }
+    const JointVector h = plant_.coriolis(trig, m.qd) + plant_.gravity(trig) +
+                          J.transpose() * m.fe + plant_.friction().viscous().cwiseProduct(m.qd);
+    m.qdd = (plant_.inertia(trig) - D).partialPivLu().solve(u0 - h);
+    s.output = controller_.evaluate(m, s.reference, s.controller_state);
+    s.tau = s.output.u;
+    s.qdd = m.qdd;
+    return s;
+  }
+
+  State derivative(Scalar t, const State& X) const {
+    const Signals s = signals(t, X);
+    State dX;
+    dX.template head<N>() = s.measurement.qd;
+    dX.template segment<N>(N) = s.qdd;
+    dX.template tail<NC>() = s.output.state_dot;
+    return dX;
+  }
+
+  /// The columns every run logs (names of ../docs output contract), then the controller's own.
+  template <class Row>
+  void record(const Signals& s, Row& row) const {
+    row.add("t", s.t);
+    row.add("q", s.measurement.q);
+    row.add("dq", s.measurement.qd);
+    row.add("u", s.output.u);
+    row.add("tau", s.tau);
+    row.add("x", s.measurement.x);
+    row.add("xd", s.reference.x);
+    row.add("fe", s.measurement.fe);
+    controller_.record(s.output, s.controller_state, row);
+  }
+
+ private:
+  JointVector saturate(const JointVector& u) const {
+    return u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
+  }
+
+  Model plant_;
+  Controller controller_;
+  Environment environment_;
+  Trajectory trajectory_;
+  Options options_;
+};
+
+}  // namespace ictl
