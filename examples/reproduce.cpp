@@ -35,7 +35,7 @@ struct Options {
   std::cerr << "ictl_reproduce: " << msg << "\n"
             << "usage: ictl_reproduce [--out DIR] [--step H] [--duration T] [--clip|--no-clip]\n"
             << "                      [--no-friction] [--ring-phase RAD] [--potential pd|tanh]\n"
-            << "                      [--suffix S] [all | impedance_t1_lissajous | impedance_t2_ring]\n";
+            << "                      [--suffix S] [all | SCENARIO...]\n";
   std::exit(2);
 }
 
@@ -156,6 +156,8 @@ int main(int argc, char** argv) {
   const std::map<std::string, std::function<void()>> scenarios = {
       {"impedance_t1_lissajous", [&] { run_impedance(ictl::scenarios::impedance_t1_lissajous(), o); }},
       {"impedance_t2_ring", [&] { run_impedance(ictl::scenarios::impedance_t2_ring(), o); }},
+      {"impedance_t2_ring_phased",
+       [&] { run_impedance(ictl::scenarios::impedance_t2_ring_phased(), o); }},
   };
   if (names.empty() || (names.size() == 1 && names[0] == "all")) {
     names.clear();

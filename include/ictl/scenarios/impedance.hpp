@@ -49,9 +49,9 @@ struct ImpedanceScenario {
   PotentialKind potential = PotentialKind::pd;  ///< both tests use the PD form (34)
   Gains gains{};
 
-  // Unstated in the paper.
+  // Unstated in the paper (docs/reproduction.md gives the reasons).
   double duration = 10.0;
-  double step = 1e-4;
+  double step = 2e-5;  ///< (41) as printed needs h <= 5e-5 s to be step-independent
   bool clip_torque = false;                   ///< apply T = (150, 15) N m to the command
   Vec2 torque_limit = Vec2(150.0, 15.0);      ///< T1, T2 of [AI] Section 5
   bool friction = true;                       ///< Section 5 friction in the plant
@@ -85,7 +85,7 @@ inline ImpedanceScenario impedance_t1_lissajous() {
 }
 
 /// [AI] Test 2: tracking the circle (41) against the rigid ring (42)-(43). `phase` = 0 is (41) as
-/// printed; pi/2 starts the path at x_o - (0, rho), 1 cm beyond x(0), see docs/reproduction.md.
+/// printed, whose x_d(0) = (0.75, -0.4) lies a quarter turn from x(0) = (0.5, -0.64).
 inline ImpedanceScenario impedance_t2_ring(double phase = 0.0) {
   ImpedanceScenario s = impedance_t1_lissajous();
   s.name = "impedance_t2_ring";
@@ -102,6 +102,14 @@ inline ImpedanceScenario impedance_t2_ring(double phase = 0.0) {
   s.gains.K_d = {150.0, 150.0};
   s.gains.Gamma_k = {5.0, 5.0};
   s.gains.Gamma_d << 30000.0, 0.1, 5.0, 500.0, 2.5;
+  return s;
+}
+
+/// [AI] Test 2 with (41) shifted by a phase of pi/2: x_d(0) = (0.5, -0.65), 1 cm beyond x(0) on the
+/// same radius, the start that matches the text ("in contact during the whole movement").
+inline ImpedanceScenario impedance_t2_ring_phased() {
+  ImpedanceScenario s = impedance_t2_ring(M_PI / 2.0);
+  s.name = "impedance_t2_ring_phased";
   return s;
 }
 

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Renders every paper figure from the CSVs in RESULTS (default: results) into RESULTS/figures.
+# Usage: scripts/render_figures.sh [RESULTS]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+plots="$here/plots"
+results="${1:-results}"
+figures="$results/figures"
+mkdir -p "$figures"
+
+fig() {  # fig <png name> <script> <csv> <label> [extra args]
+  local name="$1" script="$2" csv="$results/$3" label="$4"
+  shift 4
+  if [[ ! -f "$csv" ]]; then
+    echo "render_figures: $csv missing, $name skipped" >&2
+    return 1
+  fi
+  gnuplot -c "$plots/$script" "$csv" "$figures/$name" "$label" "$@"
+}
+
+t1=impedance_t1_lissajous.csv
+t2=impedance_t2_ring_phased.csv
+t2p=impedance_t2_ring.csv
+ring=(0.24 0.5 -0.4)  # rho_e, x_o of (42)
+
+fig impedance_fig01.png impedance_fig01.gp     $t1 "Test 1"
+fig impedance_fig02.png xy_path.gp             $t1 "Test 1"
+fig impedance_fig03.png kinematic_estimates.gp $t1 "Test 1"
+fig impedance_fig04.png dynamic_estimates.gp   $t1 "Test 1"
+# Figs. 5-9 show the ring run whose path starts beside x(0) (docs/reproduction.md); the same
+# figures of (41) as printed carry the suffix _printed.
+for v in "" _printed; do
+  csv=$t2; label="Test 2"
+  if [[ -n "$v" ]]; then csv=$t2p; label="Test 2, (41) as printed"; fi
+  fig impedance_fig05$v.png impedance_fig05.gp     $csv "$label"
+  fig impedance_fig06$v.png xy_path.gp             $csv "$label" "${ring[@]}"
+  fig impedance_fig07$v.png kinematic_estimates.gp $csv "$label"
+  fig impedance_fig08$v.png dynamic_estimates.gp   $csv "$label"
+  fig impedance_fig09$v.png impedance_fig09.gp     $csv "$label"
+done
+echo "figures in $figures"
