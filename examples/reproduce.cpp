@@ -107,10 +107,11 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   });
   csv.close();
 
-  std::printf("%s%s: %.1f s at h = %g s, %s, friction %s, torque %s\n", s.name.c_str(),
-              o.suffix.c_str(), s.duration, s.step,
-              s.potential == ictl::scenarios::ImpedanceScenario::PotentialKind::pd ? "PD" : "Tanh(P)D",
-              s.friction ? "on" : "off", s.clip_torque ? "clipped at (150, 15) N m" : "not clipped");
+  std::printf(
+      "%s%s: %.1f s at h = %g s, %s, friction %s, torque %s\n", s.name.c_str(), o.suffix.c_str(),
+      s.duration, s.step,
+      s.potential == ictl::scenarios::ImpedanceScenario::PotentialKind::pd ? "PD" : "Tanh(P)D",
+      s.friction ? "on" : "off", s.clip_torque ? "clipped at (150, 15) N m" : "not clipped");
   std::printf("  last 1 s: max |xi~| = %.3g m, max |x_d - x| = %.3g m\n", xi_tail, xt_tail);
   std::printf("  peak |u| = (%.4g, %.4g) N m, peak |tau| = (%.4g, %.4g) N m\n", u_peak1, u_peak2,
               tau_peak1, tau_peak2);
@@ -137,24 +138,36 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) usage((a + " needs a value").c_str());
       return argv[++i];
     };
-    if (a == "--out") o.out = value();
-    else if (a == "--suffix") o.suffix = value();
-    else if (a == "--step") o.step = number(a, value());
-    else if (a == "--duration") o.duration = number(a, value());
-    else if (a == "--clip") o.clip = true;
-    else if (a == "--no-clip") o.clip = false;
-    else if (a == "--no-friction") o.no_friction = true;
-    else if (a == "--ring-phase") o.ring_phase = number(a, value());
+    if (a == "--out")
+      o.out = value();
+    else if (a == "--suffix")
+      o.suffix = value();
+    else if (a == "--step")
+      o.step = number(a, value());
+    else if (a == "--duration")
+      o.duration = number(a, value());
+    else if (a == "--clip")
+      o.clip = true;
+    else if (a == "--no-clip")
+      o.clip = false;
+    else if (a == "--no-friction")
+      o.no_friction = true;
+    else if (a == "--ring-phase")
+      o.ring_phase = number(a, value());
     else if (a == "--potential") {
       o.potential = value();
       if (*o.potential != "pd" && *o.potential != "tanh") usage("--potential is pd or tanh");
-    } else if (a == "-h" || a == "--help") usage("help");
-    else if (!a.empty() && a[0] == '-') usage(("unknown option " + a).c_str());
-    else names.push_back(a);
+    } else if (a == "-h" || a == "--help")
+      usage("help");
+    else if (!a.empty() && a[0] == '-')
+      usage(("unknown option " + a).c_str());
+    else
+      names.push_back(a);
   }
 
   const std::map<std::string, std::function<void()>> scenarios = {
-      {"impedance_t1_lissajous", [&] { run_impedance(ictl::scenarios::impedance_t1_lissajous(), o); }},
+      {"impedance_t1_lissajous",
+       [&] { run_impedance(ictl::scenarios::impedance_t1_lissajous(), o); }},
       {"impedance_t2_ring", [&] { run_impedance(ictl::scenarios::impedance_t2_ring(), o); }},
       {"impedance_t2_ring_phased",
        [&] { run_impedance(ictl::scenarios::impedance_t2_ring_phased(), o); }},

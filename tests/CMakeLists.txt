@@ -14,3 +14,13 @@ ictl_test(test_rk4)
 ictl_test(test_environment)
 ictl_test(test_forward_dynamics)
 ictl_test(test_impedance_scenarios)
+
+if(TARGET ictl_reproduce)
+  ictl_test(test_output_contract)
+  target_compile_definitions(test_output_contract PRIVATE ICTL_REPRODUCE_EXE="$<TARGET_FILE:ictl_reproduce>")
+  add_dependencies(test_output_contract ictl_reproduce)
+endif()
+
+add_test(NAME install_and_consume
+         COMMAND ${CMAKE_COMMAND} -DICTL_BUILD=${CMAKE_BINARY_DIR} -DICTL_SOURCE=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)

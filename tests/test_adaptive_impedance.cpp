@@ -1,9 +1,10 @@
 // The adaptive impedance law of [AI]: the closed loop it produces is (28a) of the proof, its
-// filters are the transfer functions of (5), (11) and Section 5, and every gain condition is enforced.
+// filters are the transfer functions of (5), (11) and Section 5, and every gain condition is
+// enforced.
 #include <gtest/gtest.h>
 
-#include <functional>
 #include <Eigen/Dense>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -42,12 +43,15 @@ Controller paper_controller(ictl::AccelerationSource src = ictl::AccelerationSou
 TEST(AdaptiveImpedance, ClosedLoopIsEquation28a) {
   // With the true qdd fed back, plant (7) and law (16)-(19), (25) must give
   //   d/dt zeta^ = Phi_d theta_d~ + Phi_e theta_k~ - M_d^-1 [grad U_P + K_D zeta^]          (28a)
-  // with d/dt zeta^ = xdd_d - (J^ qdd + d/dt(J^) qd) - xdd_fe. Checked at random states and estimates.
+  // with d/dt zeta^ = xdd_d - (J^ qdd + d/dt(J^) qd) - xdd_fe. Checked at random states and
+  // estimates.
   const auto s = ictl::scenarios::impedance_t2_ring();
   const Controller ctrl = paper_controller(ictl::AccelerationSource::measured);
   const Arm plant(Arm::table1_kinematics(), Arm::table1_dynamics(), Arm::Friction());
   std::mt19937 gen(11);
-  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); };
+  auto u = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(gen);
+  };
 
   for (int k = 0; k < 500; ++k) {
     FixedReference ref;
@@ -87,10 +91,11 @@ TEST(AdaptiveImpedance, ClosedLoopIsEquation28a) {
     const Vec2 zeta_dot = ref.r.xdd - xdd_hat - xdd_fe;
 
     const Eigen::Matrix2d JM0inv = Jh * Arm::inertia(t, s.theta_d0).inverse();
-    const Vec2 rhs = JM0inv * Arm::dynamic_regressor(t, qd, sig.qdd) * (Arm::table1_dynamics() - thd) +
-                     JM0inv * Arm::contact_regressor(t, fe) * (Arm::table1_kinematics() - thk) -
-                     s.gains.M_d.cwiseInverse().cwiseProduct(
-                         s.K_P.cwiseProduct(sig.output.xi) + s.gains.K_D.cwiseProduct(sig.output.zeta));
+    const Vec2 rhs =
+        JM0inv * Arm::dynamic_regressor(t, qd, sig.qdd) * (Arm::table1_dynamics() - thd) +
+        JM0inv * Arm::contact_regressor(t, fe) * (Arm::table1_kinematics() - thk) -
+        s.gains.M_d.cwiseInverse().cwiseProduct(s.K_P.cwiseProduct(sig.output.xi) +
+                                                s.gains.K_D.cwiseProduct(sig.output.zeta));
     EXPECT_LT((zeta_dot - rhs).norm(), 1e-9 * (1 + rhs.norm())) << "sample " << k;
   }
 }
@@ -147,38 +152,52 @@ TEST_P(RejectsInvalidGains, WithAMessageNamingTheCondition) {
 INSTANTIATE_TEST_SUITE_P(
     AllConditions, RejectsInvalidGains,
     ::testing::Values(
-        BadGain{"M_d <= 0", [](auto& s) { s.gains.M_d(1) = 0; }, "M_d must be a positive definite diagonal matrix, but M_d(2,2) = 0"},
-        BadGain{"B_d < 0", [](auto& s) { s.gains.B_d(0) = -1; }, "B_d must be a positive definite diagonal matrix"},
+        BadGain{"M_d <= 0", [](auto& s) { s.gains.M_d(1) = 0; },
+                "M_d must be a positive definite diagonal matrix, but M_d(2,2) = 0"},
+        BadGain{"B_d < 0", [](auto& s) { s.gains.B_d(0) = -1; },
+                "B_d must be a positive definite diagonal matrix"},
         BadGain{"K_d <= 0", [](auto& s) { s.gains.K_d(0) = 0; }, "K_d must be a positive definite"},
-        BadGain{"K_D <= 0", [](auto& s) { s.gains.K_D(1) = -5; }, "K_D must be a positive definite"},
-        BadGain{"Gamma_d <= 0", [](auto& s) { s.gains.Gamma_d(3) = 0; }, "Gamma_d must be a positive definite diagonal matrix, but Gamma_d(4,4) = 0"},
-        BadGain{"Gamma_k <= 0", [](auto& s) { s.gains.Gamma_k(0) = -1; }, "Gamma_k must be a positive definite"},
-        BadGain{"Lambda_k <= 0", [](auto& s) { s.gains.Lambda_k(0) = 0; }, "Lambda_k must be a positive definite"},
+        BadGain{"K_D <= 0", [](auto& s) { s.gains.K_D(1) = -5; },
+                "K_D must be a positive definite"},
+        BadGain{"Gamma_d <= 0", [](auto& s) { s.gains.Gamma_d(3) = 0; },
+                "Gamma_d must be a positive definite diagonal matrix, but Gamma_d(4,4) = 0"},
+        BadGain{"Gamma_k <= 0", [](auto& s) { s.gains.Gamma_k(0) = -1; },
+                "Gamma_k must be a positive definite"},
+        BadGain{"Lambda_k <= 0", [](auto& s) { s.gains.Lambda_k(0) = 0; },
+                "Lambda_k must be a positive definite"},
         BadGain{"K_D NaN", [](auto& s) { s.gains.K_D(0) = NAN; }, "K_D[1] = nan must be finite"},
         BadGain{"lambda <= 0", [](auto& s) { s.gains.lambda = 0; }, "lambda = 0 must be > 0"},
-        BadGain{"lambda_a <= 0", [](auto& s) { s.gains.lambda_a = -0.1; }, "lambda_a = -0.1 must be > 0"},
-        BadGain{"lambda_a inf", [](auto& s) { s.gains.lambda_a = INFINITY; }, "lambda_a = inf must be finite"},
+        BadGain{"lambda_a <= 0", [](auto& s) { s.gains.lambda_a = -0.1; },
+                "lambda_a = -0.1 must be > 0"},
+        BadGain{"lambda_a inf", [](auto& s) { s.gains.lambda_a = INFINITY; },
+                "lambda_a = inf must be finite"},
         BadGain{"(12) underdamped filter", [](auto& s) { s.gains.B_d(1) = 30; },
-                "condition (12) b_di >= sqrt(4 k_di m_di) fails for i = 2: b_d2 = 30 < sqrt(4 * 150 * 2) = 34.64"},
+                "condition (12) b_di >= sqrt(4 k_di m_di) fails for i = 2: b_d2 = 30 < sqrt(4 * "
+                "150 * 2) = 34.64"},
         BadGain{"(20) K_D below M_d", [](auto& s) { s.gains.K_D = Vec2(2000, 1.5); },
                 "condition (20) min_i k_Di > max_i m_di fails: min k_D = 1.5 <= max m_d = 2"},
         BadGain{"(20) K_D equal to M_d", [](auto& s) { s.gains.K_D = Vec2(2, 2000); },
                 "condition (20) min_i k_Di > max_i m_di fails: min k_D = 2 <= max m_d = 2"},
         BadGain{"M0 not positive definite", [](auto& s) { s.theta_d0(1) = 2.0; },
                 "theta_d^(0) gives an inertia matrix that is not positive definite"},
-        BadGain{"theta_k^(0) <= 0", [](auto& s) { s.theta_k0(1) = 0; }, "theta_k^(0) must be a positive definite"},
-        BadGain{"K_P <= 0", [](auto& s) { s.K_P(0) = -1; }, "K_P must be a positive definite diagonal matrix"}),
+        BadGain{"theta_k^(0) <= 0", [](auto& s) { s.theta_k0(1) = 0; },
+                "theta_k^(0) must be a positive definite"},
+        BadGain{"K_P <= 0", [](auto& s) { s.K_P(0) = -1; },
+                "K_P must be a positive definite diagonal matrix"}),
     [](const ::testing::TestParamInfo<BadGain>& info) {
       std::string n = info.param.what;
-      for (auto& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      for (auto& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return n;
     });
 
 TEST(AdaptiveImpedance, AcceptsThePaperGains) {
-  for (const auto& s : {ictl::scenarios::impedance_t1_lissajous(), ictl::scenarios::impedance_t2_ring()}) {
+  for (const auto& s :
+       {ictl::scenarios::impedance_t1_lissajous(), ictl::scenarios::impedance_t2_ring()}) {
     EXPECT_NO_THROW(Controller(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0)) << s.name;
     using TanhLaw = ictl::AdaptiveImpedanceController<Arm, ictl::TanhPotential<double, 2>>;
-    EXPECT_NO_THROW((TanhLaw(ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0)));
+    EXPECT_NO_THROW(
+        (TanhLaw(ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0)));
   }
 }
 
@@ -189,7 +208,8 @@ TEST(AdaptiveImpedance, TanhPotentialMatchesRemark1) {
   EXPECT_LT((p.gradient(xi) - Vec2(3 * std::tanh(0.7), 5 * std::tanh(-2.0))).norm(), 1e-15);
   // grad is the derivative of the value
   const double h = 1e-6;
-  EXPECT_NEAR((p.value(xi + Vec2(h, 0)) - p.value(xi - Vec2(h, 0))) / (2 * h), p.gradient(xi)(0), 1e-8);
+  EXPECT_NEAR((p.value(xi + Vec2(h, 0)) - p.value(xi - Vec2(h, 0))) / (2 * h), p.gradient(xi)(0),
+              1e-8);
   EXPECT_TRUE(std::isfinite(p.value(Vec2(1e300, -1e300))));
 }
 

@@ -12,7 +12,7 @@ using Vec2 = Eigen::Vector2d;
 
 TEST(RingSurface, PushesOnlyWhenPressedIntoTheWall) {
   const ictl::RingSurface<double> ring(Vec2(0.5, -0.4), 0.24, 5000);
-  EXPECT_EQ(ring.force(Vec2(0.5, -0.4 - 0.2), Vec2::Zero()), Vec2::Zero());  // inside: free
+  EXPECT_EQ(ring.force(Vec2(0.5, -0.4 - 0.2), Vec2::Zero()), Vec2::Zero());   // inside: free
   EXPECT_EQ(ring.force(Vec2(0.5, -0.4 - 0.24), Vec2::Zero()), Vec2::Zero());  // on the surface
   for (double phi = -M_PI; phi < M_PI; phi += 0.1) {  // all four quadrants: atan2, not atan
     const Vec2 dir(std::cos(phi), std::sin(phi));

@@ -18,7 +18,8 @@ TEST(ForwardDynamics, InvertsTheInverseDynamicsWithoutCoulombFriction) {
   std::mt19937 gen(3);
   std::uniform_real_distribution<double> u(-3, 3);
   for (int k = 0; k < 1000; ++k) {
-    const Vec2 q(u(gen), u(gen)), qd(u(gen), u(gen)), qdd(10 * u(gen), 10 * u(gen)), fe(u(gen), u(gen));
+    const Vec2 q(u(gen), u(gen)), qd(u(gen), u(gen)), qdd(10 * u(gen), 10 * u(gen)),
+        fe(u(gen), u(gen));
     const auto t = Arm::trig(q);
     const Vec2 tau = arm.inertia(t) * qdd + arm.coriolis(t, qd) + arm.gravity(t) +
                      viscous.viscous().cwiseProduct(qd) + arm.jacobian(t).transpose() * fe;
@@ -34,8 +35,8 @@ TEST(ForwardDynamics, SlidingJointsSeeTheirCoulombLevelInEachDirection) {
     const Vec2 tau = arm.coriolis(t, qd) + arm.gravity(t);  // no net drive besides friction
     const Vec2 qdd = ictl::forward_dynamics(arm, t, qd, tau, Vec2::Zero());
     const Vec2 f = -arm.inertia(t) * qdd;  // friction torque that produced the acceleration
-    const Vec2 expected = arm.friction().viscous().cwiseProduct(qd) +
-                          Vec2(s > 0 ? 7.17 : -8.049, s * 1.734);
+    const Vec2 expected =
+        arm.friction().viscous().cwiseProduct(qd) + Vec2(s > 0 ? 7.17 : -8.049, s * 1.734);
     EXPECT_LT((f - expected).norm(), 1e-9);
   }
 }
@@ -46,7 +47,8 @@ TEST(ForwardDynamics, AJointAtRestSticksBelowItsCoulombLevelAndSlipsAbove) {
   const Vec2 hold = arm.gravity(t);
   // Extra torque on joint 1 within +-7.17 (positive) / 8.049 (negative): both joints stay.
   for (double extra : {5.0, 7.0, -8.0}) {
-    const Vec2 qdd = ictl::forward_dynamics(arm, t, Vec2::Zero(), hold + Vec2(extra, 0), Vec2::Zero());
+    const Vec2 qdd =
+        ictl::forward_dynamics(arm, t, Vec2::Zero(), hold + Vec2(extra, 0), Vec2::Zero());
     EXPECT_LT(qdd.norm(), 1e-12) << "extra = " << extra;
   }
   // Beyond the level joint 1 slips with the net torque extra - level.
@@ -54,7 +56,8 @@ TEST(ForwardDynamics, AJointAtRestSticksBelowItsCoulombLevelAndSlipsAbove) {
   EXPECT_GT(qdd(0), 0.0);
   // Residual speed inside the stick band decays instead of creeping.
   const Vec2 creep(5e-4, -5e-4);
-  const Vec2 qdd2 = ictl::forward_dynamics(arm, t, creep, hold + arm.coriolis(t, creep), Vec2::Zero());
+  const Vec2 qdd2 =
+      ictl::forward_dynamics(arm, t, creep, hold + arm.coriolis(t, creep), Vec2::Zero());
   EXPECT_LT(qdd2(0), 0.0);
   EXPECT_GT(qdd2(1), 0.0);
 }

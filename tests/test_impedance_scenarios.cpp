@@ -94,8 +94,10 @@ void expect_dynamic_estimates_bounded(const std::vector<Sample>& tr) {
   const auto truth = ictl::TwoLinkArm<double>::table1_dynamics();
   for (int i = 0; i < 5; ++i) {
     const double band = 5 * std::max(std::abs(truth(i)), 1.0);
-    const double e = max_over(tr, 1.0, 10.0, [&](const Sample& s) { return std::abs(s.thd(i) - truth(i)); });
-    std::printf("theta_d%d: max |theta_d^ - theta_d| after 1 s = %.3g (band %.3g)\n", i + 1, e, band);
+    const double e =
+        max_over(tr, 1.0, 10.0, [&](const Sample& s) { return std::abs(s.thd(i) - truth(i)); });
+    std::printf("theta_d%d: max |theta_d^ - theta_d| after 1 s = %.3g (band %.3g)\n", i + 1, e,
+                band);
     EXPECT_LT(e, band) << "theta_d" << i + 1;
   }
   for (const auto& s : tr) ASSERT_TRUE(s.thd.allFinite() && s.thk.allFinite());
@@ -140,7 +142,8 @@ TEST(ImpedanceTest2, EndEffectorFollowsTheRingNotThePath) {
   // Measured: | ||x - x_o|| - rho_e | <= 0.49 mm after 1 s; tracking error about 1 cm.
   const auto& tr = trace(t2());
   const Vec2 xo(0.5, -0.4);
-  const double dev = max_over(tr, 1.0, 10.0, [&](const Sample& s) { return std::abs((s.x - xo).norm() - 0.24); });
+  const double dev =
+      max_over(tr, 1.0, 10.0, [&](const Sample& s) { return std::abs((s.x - xo).norm() - 0.24); });
   const double track = max_over(tr, 5.0, 10.0, [](const Sample& s) { return (s.xd - s.x).norm(); });
   std::printf("max radial deviation from the ring = %.3g m, tracking error = %.3g m\n", dev, track);
   EXPECT_LT(dev, 1e-3);
@@ -155,7 +158,8 @@ TEST(ImpedanceTest2, ImpedanceErrorGoesToZeroWhileTheTrackingErrorCannot) {
   const double xi_late = max_over(tr, 5.0, 10.0, [](const Sample& s) { return s.xi.norm(); });
   const double xi_mid = max_over(tr, 1.0, 5.0, [](const Sample& s) { return s.xi.norm(); });
   const double track = max_over(tr, 5.0, 10.0, [](const Sample& s) { return (s.xd - s.x).norm(); });
-  std::printf("max |xi~|: %.3g m over [1, 5] s, %.3g m over [5, 10] s; tracking %.3g m\n", xi_mid, xi_late, track);
+  std::printf("max |xi~|: %.3g m over [1, 5] s, %.3g m over [5, 10] s; tracking %.3g m\n", xi_mid,
+              xi_late, track);
   EXPECT_LT(xi_late, 0.15 * track);
   EXPECT_LT(xi_late, xi_mid);
 }
@@ -167,13 +171,15 @@ TEST(ImpedanceTest2, DynamicEstimatesStayBounded) {
 
 TEST(ImpedanceTest2AsPrinted, RegainsContactWithinASecondAndKeepsIt) {
   // (41) as printed starts x_d a quarter turn from x(0): the arm leaves the wall and returns.
-  // Measured: no contact until t = 0.888 s, then f_e > 0 at every sample; |xi~| <= 2.5 mm after 1 s.
+  // Measured: no contact until t = 0.888 s, then f_e > 0 at every sample; |xi~| <= 2.5 mm after 1
+  // s.
   const auto& tr = trace(t2_printed());
   double last_free = -1;
   for (const auto& s : tr)
     if (s.fe.norm() == 0) last_free = s.t;
   const double xi = max_over(tr, 2.0, 10.0, [](const Sample& s) { return s.xi.norm(); });
-  std::printf("last sample without contact: t = %.3f s; max |xi~| over [2, 10] s = %.3g m\n", last_free, xi);
+  std::printf("last sample without contact: t = %.3f s; max |xi~| over [2, 10] s = %.3g m\n",
+              last_free, xi);
   EXPECT_GT(last_free, 0.5);
   EXPECT_LT(last_free, 1.0);
   EXPECT_LT(xi, 4e-3);

@@ -1,18 +1,19 @@
 // Stability of the adaptive impedance loop along simulated trajectories, under the assumptions of
 // the proof of Proposition 1: true qdd fed back, no friction, exact measurements.
 //
-// The proof differentiates V of (31) taking d/dt xi~ = zeta^, which holds only when J^ qd = xd, i.e.
-// with exact kinematic parameters. So:
+// The proof differentiates V of (31) taking d/dt xi~ = zeta^, which holds only when J^ qd = xd,
+// i.e. with exact kinematic parameters. So:
 //  - with theta_k^ = theta_k (free motion keeps it there), V must not increase: (32) gives
 //    dV/dt = -xi~^T grad U_P - zeta^T (K_D - M_d) zeta^ <= 0;
-//  - with theta_k^ != theta_k, dV/dt has one more term, delta^T [K_D xi~ + M_d zeta^ + grad U_P] with
+//  - with theta_k^ != theta_k, dV/dt has one more term, delta^T [K_D xi~ + M_d zeta^ + grad U_P]
+//  with
 //    delta = d/dt xi~ - zeta^ = (J^ - J) qd; the test checks that V follows that balance.
 // A copy of the law with a sign flipped in (17), resp. (18), must fail each check.
 //
 // Feeding the true qdd closes an algebraic loop through delta_M (25): the plant needs
-// (M - M^ + M0^) qdd = ..., which the paper's Gamma_d makes singular within 50 ms when the arm starts
-// at rest 11 cm off the path. The runs therefore start on the path with the path's velocity (the
-// matrix then stays well conditioned with the paper's gains, det ratio >= 0.83), and the
+// (M - M^ + M0^) qdd = ..., which the paper's Gamma_d makes singular within 50 ms when the arm
+// starts at rest 11 cm off the path. The runs therefore start on the path with the path's velocity
+// (the matrix then stays well conditioned with the paper's gains, det ratio >= 0.83), and the
 // kinematic-uncertainty run uses Gamma_d / 10 (det ratio >= 0.12).
 #include <gtest/gtest.h>
 
@@ -44,9 +45,9 @@ struct Mutant : Law {
 
 struct Trace {
   double V0 = 0;
-  double max_increase = 0;  ///< largest V(t_k+1) - V(t_k)
-  double max_balance_error = 0;  ///< max_k |V(t_k) - V(0) - integral of the dV/dt balance|
-  double max_omitted_term = 0;   ///< max |delta^T [K_D xi~ + M_d zeta^ + grad U]|
+  double max_increase = 0;            ///< largest V(t_k+1) - V(t_k)
+  double max_balance_error = 0;       ///< max_k |V(t_k) - V(0) - integral of the dV/dt balance|
+  double max_omitted_term = 0;        ///< max |delta^T [K_D xi~ + M_d zeta^ + grad U]|
   double max_paper_rate = -INFINITY;  ///< max of (32)'s dV/dt
   bool diverged = false;
 };
@@ -91,7 +92,8 @@ Trace run(const ictl::scenarios::ImpedanceScenario& s, double duration, double h
     const double paper_rate = -xi.dot(grad) - zeta.dot((g.K_D - g.M_d).cwiseProduct(zeta)) -
                               Wek.dot(g.Lambda_k.cwiseProduct(Wek));  // (32)
     const auto trig = Arm::trig(sig.measurement.q);
-    const Vec2 delta = (Arm::jacobian(trig, c.theta_k_hat()) - plant.jacobian(trig)) * sig.measurement.qd;
+    const Vec2 delta =
+        (Arm::jacobian(trig, c.theta_k_hat()) - plant.jacobian(trig)) * sig.measurement.qd;
     const double omitted = delta.dot(g.K_D.cwiseProduct(xi) + g.M_d.cwiseProduct(zeta) + grad);
     const double rate = paper_rate + omitted;
     if (k == 0) {
@@ -146,7 +148,8 @@ TEST(Lyapunov, VDoesNotIncreaseWithExactKinematics) {
 
 TEST(Lyapunov, FlippedSignInAdaptationLaw17IsCaught) {
   const Trace tr = run<Flip::theta_d>(exact_kinematics(), 5.0, kStep);
-  std::printf("flipped (17): largest step increase of V = %.3g (V(0) = %.6g)\n", tr.max_increase, tr.V0);
+  std::printf("flipped (17): largest step increase of V = %.3g (V(0) = %.6g)\n", tr.max_increase,
+              tr.V0);
   EXPECT_GT(tr.max_increase, kIncreaseTolerance * tr.V0);
 }
 
@@ -157,16 +160,19 @@ constexpr double kBalanceTolerance = 2e-6;
 
 TEST(Lyapunov, VFollowsItsBalanceWithKinematicUncertainty) {
   const Trace tr = run<Flip::none>(uncertain_kinematics(), 2.0, kStep);
-  std::printf("V(0) = %.6g, balance error = %.3g, largest omitted term = %.3g, largest step increase = %.3g\n",
-              tr.V0, tr.max_balance_error, tr.max_omitted_term, tr.max_increase);
+  std::printf(
+      "V(0) = %.6g, balance error = %.3g, largest omitted term = %.3g, largest step increase = "
+      "%.3g\n",
+      tr.V0, tr.max_balance_error, tr.max_omitted_term, tr.max_increase);
   EXPECT_FALSE(tr.diverged);
   EXPECT_LE(tr.max_balance_error, kBalanceTolerance);
-  EXPECT_LE(tr.max_paper_rate, 1e-12);  // the terms of (32) alone are never positive
+  EXPECT_LE(tr.max_paper_rate, 1e-12);   // the terms of (32) alone are never positive
   EXPECT_GT(tr.max_omitted_term, 1e-3);  // the term the proof drops is really there
 }
 
 TEST(Lyapunov, FlippedSignInAdaptationLaw18IsCaught) {
-  const Trace tr = run<Flip::theta_k>(uncertain_kinematics(), 0.05, kStep);  // long before it diverges
+  const Trace tr =
+      run<Flip::theta_k>(uncertain_kinematics(), 0.05, kStep);  // long before it diverges
   std::printf("flipped (18): balance error = %.3g%s\n", tr.max_balance_error,
               tr.diverged ? " (then the run diverged)" : "");
   EXPECT_GT(tr.max_balance_error, kBalanceTolerance);

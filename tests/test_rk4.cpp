@@ -16,7 +16,8 @@ struct Oscillator {
   Vec2 derivative(double t, const Vec2& x) const { return Vec2(x(1), -x(0) + std::cos(2 * t)); }
   static Vec2 exact(double t) {  // x(0) = 1, x'(0) = 0
     const double a = 1.0 + 1.0 / 3.0;
-    return Vec2(a * std::cos(t) - std::cos(2 * t) / 3.0, -a * std::sin(t) + 2 * std::sin(2 * t) / 3.0);
+    return Vec2(a * std::cos(t) - std::cos(2 * t) / 3.0,
+                -a * std::sin(t) + 2 * std::sin(2 * t) / 3.0);
   }
 };
 

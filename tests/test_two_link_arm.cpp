@@ -16,7 +16,9 @@ using Vec2 = Arm::JointVector;
 class Random {
  public:
   explicit Random(unsigned seed) : gen_(seed) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(gen_);
+  }
   Vec2 vec2(double lo, double hi) { return Vec2(uniform(lo, hi), uniform(lo, hi)); }
   Arm::DynParams dyn() {
     Arm::DynParams d;
@@ -36,7 +38,8 @@ TEST(TwoLinkArm, DynamicRegressorReproducesInverseDynamics) {
     const Vec2 q = rnd.vec2(-M_PI, M_PI), qd = rnd.vec2(-5, 5), qdd = rnd.vec2(-50, 50);
     const Arm::DynParams theta = rnd.dyn();  // linear in theta: any values, not only physical ones
     const auto t = Arm::trig(q);
-    const Vec2 lhs = Arm::inertia(t, theta) * qdd + Arm::coriolis(t, qd, theta) + Arm::gravity(t, theta);
+    const Vec2 lhs =
+        Arm::inertia(t, theta) * qdd + Arm::coriolis(t, qd, theta) + Arm::gravity(t, theta);
     const Vec2 rhs = Arm::dynamic_regressor(t, qd, qdd) * theta;
     EXPECT_LT((lhs - rhs).norm(), 1e-12 * (1 + lhs.norm())) << "q = " << q.transpose();
   }
@@ -73,7 +76,8 @@ TEST(TwoLinkArm, JacobianMatchesFiniteDifferenceOfKinematics) {
     const Arm::Jacobian J = Arm::jacobian(Arm::trig(q), k);
     for (int j = 0; j < 2; ++j) {
       const Vec2 dq = h * Vec2::Unit(j);
-      const Vec2 fd = (Arm::position(Arm::trig(q + dq), k) - Arm::position(Arm::trig(q - dq), k)) / (2 * h);
+      const Vec2 fd =
+          (Arm::position(Arm::trig(q + dq), k) - Arm::position(Arm::trig(q - dq), k)) / (2 * h);
       EXPECT_LT((J.col(j) - fd).norm(), 1e-8) << "column " << j << " at q = " << q.transpose();
     }
   }
@@ -87,7 +91,8 @@ TEST(TwoLinkArm, JacobianDotQdotMatchesFiniteDifferenceAlongMotion) {
     const Vec2 q = rnd.vec2(-M_PI, M_PI), qd = rnd.vec2(-5, 5);
     // d/dt (J(q(t)) qd) at fixed qd, along q(t) = q + t qd.
     const Vec2 fd = (Arm::jacobian(Arm::trig(q + h * qd), k) * qd -
-                     Arm::jacobian(Arm::trig(q - h * qd), k) * qd) / (2 * h);
+                     Arm::jacobian(Arm::trig(q - h * qd), k) * qd) /
+                    (2 * h);
     EXPECT_LT((Arm::jacobian_dot_qdot(Arm::trig(q), qd, k) - fd).norm(), 1e-6 * (1 + fd.norm()));
   }
 }
@@ -105,7 +110,8 @@ TEST(TwoLinkArm, CoriolisProductIsTheVelocityTermOfLagrangeEquations) {
     for (int j = 0; j < 2; ++j) {
       const Vec2 dq = h * Vec2::Unit(j);
       grad(j) = (qd.dot(Arm::inertia(Arm::trig(q + dq), d) * qd) -
-                 qd.dot(Arm::inertia(Arm::trig(q - dq), d) * qd)) / (2 * h);
+                 qd.dot(Arm::inertia(Arm::trig(q - dq), d) * qd)) /
+                (2 * h);
     }
     const Vec2 expected = Mdot * qd - 0.5 * grad;
     EXPECT_LT((Arm::coriolis(Arm::trig(q), qd, d) - expected).norm(), 1e-6 * (1 + expected.norm()));
@@ -117,9 +123,11 @@ TEST(TwoLinkArm, InverseKinematicsInvertsForwardKinematicsOnBothBranches) {
   const Arm::KinParams k(0.45, 0.30);
   for (int s = 0; s < kSamples; ++s) {
     Vec2 q = rnd.vec2(-M_PI, M_PI);
-    q(1) = std::copysign(rnd.uniform(0.05, M_PI - 0.05), q(1));  // away from the folded/stretched arm
+    q(1) =
+        std::copysign(rnd.uniform(0.05, M_PI - 0.05), q(1));  // away from the folded/stretched arm
     const Vec2 x = Arm::position(Arm::trig(q), k);
-    const auto sol = Arm::inverse_kinematics(x, k, q(1) > 0 ? ictl::Elbow::positive : ictl::Elbow::negative);
+    const auto sol =
+        Arm::inverse_kinematics(x, k, q(1) > 0 ? ictl::Elbow::positive : ictl::Elbow::negative);
     ASSERT_TRUE(sol.has_value());
     EXPECT_LT((Arm::position(Arm::trig(*sol), k) - x).norm(), 1e-12);
     // Same joint angles up to a full turn.
@@ -132,7 +140,8 @@ TEST(TwoLinkArm, InverseKinematicsInvertsForwardKinematicsOnBothBranches) {
 
 TEST(TwoLinkArm, PaperInitialPointsGiveDocumentedJointAngles) {
   // [AI] Test 1 starts at x(0) = (0.45, -0.45): on the positive elbow branch q(0) = (0, pi/2).
-  const auto q = Arm::inverse_kinematics(Vec2(0.45, -0.45), Arm::table1_kinematics(), ictl::Elbow::positive);
+  const auto q =
+      Arm::inverse_kinematics(Vec2(0.45, -0.45), Arm::table1_kinematics(), ictl::Elbow::positive);
   ASSERT_TRUE(q.has_value());
   EXPECT_NEAR((*q)(0), 0.0, 1e-12);
   EXPECT_NEAR((*q)(1), M_PI / 2, 1e-12);
@@ -140,7 +149,8 @@ TEST(TwoLinkArm, PaperInitialPointsGiveDocumentedJointAngles) {
 
 TEST(TwoLinkArm, BodyDataReproduceTable1) {
   // ../docs/reproduction.md: the physical link data give Table 1 to its rounding.
-  const Arm::DynParams d = Arm::dynamics_from_bodies(23.902, 3.880, 0.45, 0.091, 0.048, 1.266, 0.093, 9.81);
+  const Arm::DynParams d =
+      Arm::dynamics_from_bodies(23.902, 3.880, 0.45, 0.091, 0.048, 1.266, 0.093, 9.81);
   const Arm::DynParams table = Arm::table1_dynamics();
   const Arm::DynParams tol = (Arm::DynParams() << 1e-3, 1e-3, 1e-3, 2e-3, 3e-3).finished();
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(d(i), table(i), tol(i)) << "theta_d" << i + 1;
@@ -160,7 +170,8 @@ TEST(TwoLinkArm, InertiaIsPositiveDefiniteForTable1AndRejectedOtherwise) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(Arm(Arm::KinParams(0.45, -0.1), Arm::table1_dynamics(), Arm::Friction()), std::invalid_argument);
+  EXPECT_THROW(Arm(Arm::KinParams(0.45, -0.1), Arm::table1_dynamics(), Arm::Friction()),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -1,20 +1,22 @@
-// Adaptive impedance control with kinematic and dynamic parametric uncertainty, [AI] (16)-(19), (25):
+// Adaptive impedance control with kinematic and dynamic parametric uncertainty, [AI] (16)-(19),
+// (25):
 //
 //   tau = M0^(q) J^^-1(q) [a - d/dt(J^) qd] + C^(q, qd) qd + g^(q) + J^T^(q) f_e + delta_M,
-//   a   = xdd_d - xdd_fe + M_d^-1 [grad U_P(xi~) + K_D zeta^],        delta_M = [M^(q) - M0^(q)] qdd,
-//   d/dt theta_d^ = Gamma_d Phi_d^T M_d (xi~ + zeta^),                                    (17)
+//   a   = xdd_d - xdd_fe + M_d^-1 [grad U_P(xi~) + K_D zeta^],        delta_M = [M^(q) - M0^(q)]
+//   qdd, d/dt theta_d^ = Gamma_d Phi_d^T M_d (xi~ + zeta^),                                    (17)
 //   d/dt theta_k^ = Gamma_k [Phi_e^T M_d (xi~ + zeta^) - W_k^T Lambda_k (W_k theta_k^ - z)],  (18)
 //
-// with xi~ = x_d - x - x_fe (10), x_fe = [s^2 M_d + s B_d + K_d]^-1 f_e (11), zeta^ = xd_d - J^ qd -
-// xd_fe, z = [lambda/(lambda + s)] xd and W_k = [lambda/(lambda + s)] Y_k (5), Phi_d = J^ M0^-1 Y_d,
-// Phi_e = J^ M0^-1 Y_e. Hats are the model evaluated at the current estimates; M0^ at theta_d^(0).
+// with xi~ = x_d - x - x_fe (10), x_fe = [s^2 M_d + s B_d + K_d]^-1 f_e (11), zeta^ = xd_d - J^ qd
+// - xd_fe, z = [lambda/(lambda + s)] xd and W_k = [lambda/(lambda + s)] Y_k (5), Phi_d = J^ M0^-1
+// Y_d, Phi_e = J^ M0^-1 Y_e. Hats are the model evaluated at the current estimates; M0^ at
+// theta_d^(0).
 //
 // qdd is the filtered estimate alpha = [s/(lambda_a s + 1)] qd of [AI] Section 5 by default, or the
 // measured acceleration (the idealised loop of the stability proof).
 //
-// d/dt(J^) qd is the total time derivative of the estimated task velocity J(q, theta_k^) qd at fixed
-// qd: (dJ/dq qd) qd at theta_k^ plus Y_k(q, qd) d/dt theta_k^ (J is linear in theta_k). Both terms
-// are needed for the closed loop (28a) of the proof, and the second is available without qdd
+// d/dt(J^) qd is the total time derivative of the estimated task velocity J(q, theta_k^) qd at
+// fixed qd: (dJ/dq qd) qd at theta_k^ plus Y_k(q, qd) d/dt theta_k^ (J is linear in theta_k). Both
+// terms are needed for the closed loop (28a) of the proof, and the second is available without qdd
 // because (18) does not depend on it.
 #pragma once
 
@@ -33,13 +35,14 @@ namespace ictl {
 template <typename Scalar, int N, int M, int R, int P>
 class AdaptiveImpedanceState : public Vector<Scalar, P + R + 3 * M + M * R + N> {
  public:
-  static constexpr int kThetaD = 0;             ///< theta_d^ (p)
-  static constexpr int kThetaK = kThetaD + P;   ///< theta_k^ (r)
-  static constexpr int kXfe = kThetaK + R;      ///< x_fe, output of F(s) (m)
-  static constexpr int kXdFe = kXfe + M;        ///< d/dt x_fe (m)
-  static constexpr int kW = kXdFe + M;          ///< w = [lambda/(lambda + s)] x, so z = lambda (x - w)
-  static constexpr int kWk = kW + M;            ///< W_k, column-major (m x r)
-  static constexpr int kVa = kWk + M * R;       ///< v = [1/(lambda_a s + 1)] qd, so alpha = (qd - v)/lambda_a
+  static constexpr int kThetaD = 0;            ///< theta_d^ (p)
+  static constexpr int kThetaK = kThetaD + P;  ///< theta_k^ (r)
+  static constexpr int kXfe = kThetaK + R;     ///< x_fe, output of F(s) (m)
+  static constexpr int kXdFe = kXfe + M;       ///< d/dt x_fe (m)
+  static constexpr int kW = kXdFe + M;  ///< w = [lambda/(lambda + s)] x, so z = lambda (x - w)
+  static constexpr int kWk = kW + M;    ///< W_k, column-major (m x r)
+  static constexpr int kVa =
+      kWk + M * R;  ///< v = [1/(lambda_a s + 1)] qd, so alpha = (qd - v)/lambda_a
   static constexpr int kSize = kVa + N;
 
   using Base = Vector<Scalar, kSize>;
@@ -115,13 +118,12 @@ class AdaptiveImpedanceController {
 
   using Gains = AdaptiveImpedanceGains<Scalar, M, R, P>;
 
-
   /// Everything one evaluation produces; `state_dot` is d/dt of the controller state.
   struct Output {
     JointVector u = JointVector::Zero();  ///< commanded joint torque tau of (16)
     State state_dot;
-    TaskVector xi = TaskVector::Zero();    ///< impedance error xi~ (10)
-    TaskVector zeta = TaskVector::Zero();  ///< zeta^, estimate of d/dt xi~
+    TaskVector xi = TaskVector::Zero();          ///< impedance error xi~ (10)
+    TaskVector zeta = TaskVector::Zero();        ///< zeta^, estimate of d/dt xi~
     JointVector qdd_used = JointVector::Zero();  ///< alpha or the measured qdd
     ControlStatus status = ControlStatus::ok;
   };
@@ -131,7 +133,8 @@ class AdaptiveImpedanceController {
   /// \param theta_d0  theta_d^(0); M0^ is the model's inertia at it and must be positive definite
   /// \param theta_k0  theta_k^(0)
   /// \throws std::invalid_argument naming the violated condition: positive definite diagonal gains,
-  ///         (12) b_di >= sqrt(4 k_di m_di), (20) min k_Di > max m_di, M0^ > 0, lambda, lambda_a > 0.
+  ///         (12) b_di >= sqrt(4 k_di m_di), (20) min k_Di > max m_di, M0^ > 0, lambda, lambda_a >
+  ///         0.
   AdaptiveImpedanceController(const Potential& potential, const Gains& gains,
                               const DynParams& theta_d0, const KinParams& theta_k0,
                               AccelerationSource acceleration = AccelerationSource::filtered)
@@ -150,8 +153,8 @@ class AdaptiveImpedanceController {
   const KinParams& initial_kinematic_estimate() const { return theta_k0_; }
   AccelerationSource acceleration_source() const { return acceleration_; }
 
-  /// Controller state at the first tick: initial estimates, filters at rest on the first measurement
-  /// (z(0) = 0, W_k(0) = 0, x_fe(0) = 0, alpha(0) = 0).
+  /// Controller state at the first tick: initial estimates, filters at rest on the first
+  /// measurement (z(0) = 0, W_k(0) = 0, x_fe(0) = 0, alpha(0) = 0).
   State initial_state(const MeasurementType& m) const {
     State s;
     s.theta_d_hat() = theta_d0_;
@@ -171,15 +174,15 @@ class AdaptiveImpedanceController {
     // Impedance filter (11): M_d xdd_fe + B_d xd_fe + K_d x_fe = f_e.
     const TaskVector x_fe = s.x_fe();
     const TaskVector xd_fe = s.xd_fe();
-    const TaskVector xdd_fe =
-        inv_M_d_.cwiseProduct(m.fe - gains_.B_d.cwiseProduct(xd_fe) - gains_.K_d.cwiseProduct(x_fe));
+    const TaskVector xdd_fe = inv_M_d_.cwiseProduct(m.fe - gains_.B_d.cwiseProduct(xd_fe) -
+                                                    gains_.K_d.cwiseProduct(x_fe));
 
     const JacobianType Jh = Model::jacobian(trig, thk);
     const JointMatrix M0 = Model::inertia(trig, theta_d0_);
     const JointMatrix M0_inv = M0.inverse();
 
-    out.xi = ref.x - m.x - x_fe;                   // (10)
-    out.zeta = ref.xd - Jh * m.qd - xd_fe;         // zeta^ = xd_d - xd^ - xd_fe
+    out.xi = ref.x - m.x - x_fe;            // (10)
+    out.zeta = ref.xd - Jh * m.qd - xd_fe;  // zeta^ = xd_d - xd^ - xd_fe
     const TaskVector a = ref.xdd - xdd_fe +
                          inv_M_d_.cwiseProduct(potential_.gradient(out.xi) +
                                                gains_.K_D.cwiseProduct(out.zeta));  // (19)
@@ -198,8 +201,7 @@ class AdaptiveImpedanceController {
     const TaskVector z = gains_.lambda * (m.x - s.w());  // (5) from measured position
     const DynParams thd_dot = gains_.Gamma_d.cwiseProduct(Phi_d.transpose() * weighted);
     const KinParams thk_dot = gains_.Gamma_k.cwiseProduct(
-        Phi_e.transpose() * weighted -
-        Wk.transpose() * gains_.Lambda_k.cwiseProduct(Wk * thk - z));
+        Phi_e.transpose() * weighted - Wk.transpose() * gains_.Lambda_k.cwiseProduct(Wk * thk - z));
 
     // d/dt(J^) qd, total derivative (see the header comment).
     const Matrix<Scalar, M, R> Yk = Model::kinematic_regressor(trig, m.qd);
@@ -233,7 +235,8 @@ class AdaptiveImpedanceController {
   }
 
   /// The commanded torque alone.
-  JointVector compute(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
+  JointVector compute(const MeasurementType& m, const Reference& ref,
+                      const State& s) const noexcept {
     return evaluate(m, ref, s).u;
   }
 
@@ -264,7 +267,8 @@ class AdaptiveImpedanceController {
   }
 
  private:
-  // |det J^| below this fraction of prod(theta_k^) (for the 2-link arm, |sin q2|) is treated as singular.
+  // |det J^| below this fraction of prod(theta_k^) (for the 2-link arm, |sin q2|) is treated as
+  // singular.
   static constexpr Scalar kSingularDeterminant = Scalar(1e-9);
 
   static Output fault(ControlStatus status, Output& out) {

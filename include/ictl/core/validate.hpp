@@ -60,8 +60,8 @@ void require_positive_diagonal(const char* where, const char* name,
   require_all_finite(where, name, diag);
   for (Eigen::Index i = 0; i < diag.size(); ++i) {
     if (!(diag(i) > 0)) {
-      fail(where, ": ", name, " must be a positive definite diagonal matrix, but ", name, "(", i + 1,
-           ",", i + 1, ") = ", diag(i), " <= 0");
+      fail(where, ": ", name, " must be a positive definite diagonal matrix, but ", name, "(",
+           i + 1, ",", i + 1, ") = ", diag(i), " <= 0");
     }
   }
 }

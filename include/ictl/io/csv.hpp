@@ -74,7 +74,8 @@ class CsvWriter {
       std::fputc('\n', file_);
       row_.naming_ = false;
     } else if (row_.values_.size() != row_.names_.size()) {
-      throw std::logic_error("ictl::CsvWriter: row has a different number of columns than the header");
+      throw std::logic_error(
+          "ictl::CsvWriter: row has a different number of columns than the header");
     }
     char buf[32];
     for (std::size_t i = 0; i < row_.values_.size(); ++i) {

@@ -22,8 +22,8 @@ class JointFriction {
   /// \param viscous      F_v, torque per unit joint velocity (>= 0)
   /// \param coulomb_pos  Coulomb level while qd_i > 0 (>= 0)
   /// \param coulomb_neg  Coulomb level while qd_i < 0 (>= 0)
-  /// \param stick_velocity |qd_i| below which a joint with Coulomb friction may stick (Karnopp band)
-  /// \param relaxation_time time constant with which a stuck joint's residual velocity decays
+  /// \param stick_velocity |qd_i| below which a joint with Coulomb friction may stick (Karnopp
+  /// band) \param relaxation_time time constant with which a stuck joint's residual velocity decays
   JointFriction(const JointVector& viscous, const JointVector& coulomb_pos,
                 const JointVector& coulomb_neg, Scalar stick_velocity = Scalar(1e-3),
                 Scalar relaxation_time = Scalar(2e-3))
@@ -50,7 +50,9 @@ class JointFriction {
   Scalar relaxation_time() const { return relaxation_time_; }
 
   bool has_coulomb(int i) const { return coulomb_pos_(i) > 0 || coulomb_neg_(i) > 0; }
-  bool has_coulomb() const { return (coulomb_pos_.array() > 0).any() || (coulomb_neg_.array() > 0).any(); }
+  bool has_coulomb() const {
+    return (coulomb_pos_.array() > 0).any() || (coulomb_neg_.array() > 0).any();
+  }
 
   /// Coulomb torque of joint i when it moves (or is driven) in the direction of `direction`.
   Scalar coulomb(int i, Scalar direction) const {

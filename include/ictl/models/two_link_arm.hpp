@@ -1,10 +1,11 @@
-// The 2-DOF direct-drive arm of [AI] Section 5 (Reyes and Kelly, 1997), vertical plane, joint angles
-// measured from the downward vertical, counter-clockwise positive:
+// The 2-DOF direct-drive arm of [AI] Section 5 (Reyes and Kelly, 1997), vertical plane, joint
+// angles measured from the downward vertical, counter-clockwise positive:
 //
 //   x1 =  l1 sin q1 + l2 sin(q1 + q2),   x2 = -l1 cos q1 - l2 cos(q1 + q2).
 //
-// Every function is linear in its parameter vector, so the controller's estimated model is this same
-// model evaluated at the estimates: theta_k = [l1 l2] (Property 1), theta_d of Table 1 (Property 3).
+// Every function is linear in its parameter vector, so the controller's estimated model is this
+// same model evaluated at the estimates: theta_k = [l1 l2] (Property 1), theta_d of Table 1
+// (Property 3).
 #pragma once
 
 #include <cmath>
@@ -52,14 +53,14 @@ class TwoLinkArm {
     t << 2.351, 0.084, 0.102, 38.465, 1.825;
     return t;
   }
-  /// Friction of [AI] Section 5 (plant only): viscous 2.288, 0.175 N m s/rad; Coulomb 7.17 (qd1 > 0),
-  /// 8.049 (qd1 < 0) and 1.734 N m.
+  /// Friction of [AI] Section 5 (plant only): viscous 2.288, 0.175 N m s/rad; Coulomb 7.17 (qd1 >
+  /// 0), 8.049 (qd1 < 0) and 1.734 N m.
   static Friction section5_friction() {
     return Friction(JointVector(2.288, 0.175), JointVector(7.17, 1.734), JointVector(8.049, 1.734));
   }
 
-  /// theta_d of [AI] Section 5 from link data: masses m, lengths l1, COM distances lc, inertias about
-  /// the COM I, gravity g.
+  /// theta_d of [AI] Section 5 from link data: masses m, lengths l1, COM distances lc, inertias
+  /// about the COM I, gravity g.
   static DynParams dynamics_from_bodies(Scalar m1, Scalar m2, Scalar l1, Scalar lc1, Scalar lc2,
                                         Scalar I1, Scalar I2, Scalar g) {
     DynParams t;
@@ -68,9 +69,9 @@ class TwoLinkArm {
     return t;
   }
 
-  /// Throws std::invalid_argument unless the parameters describe a physical arm: positive link lengths
-  /// and an inertia matrix positive definite at every q (theta_d3 > 0, theta_d3 (theta_d1 - theta_d3)
-  /// > theta_d2^2, from det M = theta_d3 (theta_d1 - theta_d3) - theta_d2^2 cos^2 q2).
+  /// Throws std::invalid_argument unless the parameters describe a physical arm: positive link
+  /// lengths and an inertia matrix positive definite at every q (theta_d3 > 0, theta_d3 (theta_d1 -
+  /// theta_d3) > theta_d2^2, from det M = theta_d3 (theta_d1 - theta_d3) - theta_d2^2 cos^2 q2).
   static void validate(const KinParams& theta_k, const DynParams& theta_d, const char* where,
                        const char* kin_name = "theta_k", const char* dyn_name = "theta_d") {
     detail::require_positive_diagonal(where, kin_name, theta_k);
@@ -81,13 +82,15 @@ class TwoLinkArm {
   static void validate_inertia(const DynParams& t, const char* where, const char* name) {
     detail::require_all_finite(where, name, t);
     if (!(t(2) > 0)) {
-      detail::fail(where, ": ", name, " gives an inertia matrix that is not positive definite: ",
-                   name, "3 = ", t(2), " must be > 0");
+      detail::fail(where, ": ", name,
+                   " gives an inertia matrix that is not positive definite: ", name, "3 = ", t(2),
+                   " must be > 0");
     }
     const Scalar margin = t(2) * (t(0) - t(2)) - t(1) * t(1);
     if (!(margin > 0)) {
-      detail::fail(where, ": ", name, " gives an inertia matrix that is not positive definite at q2 = 0: ",
-                   name, "3 (", name, "1 - ", name, "3) - ", name, "2^2 = ", margin, " must be > 0");
+      detail::fail(where, ": ", name,
+                   " gives an inertia matrix that is not positive definite at q2 = 0: ", name,
+                   "3 (", name, "1 - ", name, "3) - ", name, "2^2 = ", margin, " must be > 0");
     }
   }
 
@@ -133,7 +136,8 @@ class TwoLinkArm {
   static TaskVector jacobian_dot_qdot(const Trig& t, const JointVector& qd, const KinParams& k) {
     const Scalar w1 = qd(0) * qd(0);
     const Scalar w12 = (qd(0) + qd(1)) * (qd(0) + qd(1));
-    return TaskVector(-k(0) * t.s1 * w1 - k(1) * t.s12 * w12, k(0) * t.c1 * w1 + k(1) * t.c12 * w12);
+    return TaskVector(-k(0) * t.s1 * w1 - k(1) * t.s12 * w12,
+                      k(0) * t.c1 * w1 + k(1) * t.c12 * w12);
   }
 
   /// Kinematic regressor of Property 1: Y_k(q, qd) theta_k = J(q) qd.
@@ -162,7 +166,8 @@ class TwoLinkArm {
     return M;
   }
 
-  /// C(q, qd) qd with the C of [AI] Section 5 (right product, but not the Christoffel factorisation).
+  /// C(q, qd) qd with the C of [AI] Section 5 (right product, but not the Christoffel
+  /// factorisation).
   static JointVector coriolis(const Trig& t, const JointVector& qd, const DynParams& d) {
     const Scalar h = d(1) * t.s2;
     return JointVector(-h * (Scalar(2) * qd(0) + qd(1)) * qd(1), h * qd(0) * qd(0));
@@ -197,8 +202,8 @@ class TwoLinkArm {
   }
   JointVector gravity(const Trig& t) const { return gravity(t, theta_d_); }
 
-  /// Inverse kinematics of (1): the joint angles that put the end effector at x, on the chosen elbow
-  /// branch; empty when x is out of reach.
+  /// Inverse kinematics of (1): the joint angles that put the end effector at x, on the chosen
+  /// elbow branch; empty when x is out of reach.
   static std::optional<JointVector> inverse_kinematics(const TaskVector& x, const KinParams& k,
                                                        Elbow elbow) {
     const Scalar l1 = k(0);

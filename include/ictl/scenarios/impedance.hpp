@@ -51,10 +51,10 @@ struct ImpedanceScenario {
 
   // Unstated in the paper (docs/reproduction.md gives the reasons).
   double duration = 10.0;
-  double step = 2e-5;  ///< (41) as printed needs h <= 5e-5 s to be step-independent
-  bool clip_torque = false;                   ///< apply T = (150, 15) N m to the command
-  Vec2 torque_limit = Vec2(150.0, 15.0);      ///< T1, T2 of [AI] Section 5
-  bool friction = true;                       ///< Section 5 friction in the plant
+  double step = 2e-5;        ///< (41) as printed needs h <= 5e-5 s to be step-independent
+  bool clip_torque = false;  ///< apply T = (150, 15) N m to the command
+  Vec2 torque_limit = Vec2(150.0, 15.0);  ///< T1, T2 of [AI] Section 5
+  bool friction = true;                   ///< Section 5 friction in the plant
 };
 
 /// [AI] Test 1: unconstrained tracking of the Lissajous curve (39).
@@ -151,7 +151,8 @@ void run(const ImpedanceScenario& s, Observer&& observer) {
   };
   auto with_path = [&](const auto& potential) {
     if (s.path == ImpedanceScenario::Path::lissajous) {
-      go(potential, FreeSpace<double, 2>(), LissajousPath<double>(s.x_o, s.rho, s.omega_a, s.omega_b));
+      go(potential, FreeSpace<double, 2>(),
+         LissajousPath<double>(s.x_o, s.rho, s.omega_a, s.omega_b));
     } else {
       go(potential, RingSurface<double>(s.x_o, s.rho_e, s.k_e),
          CirclePath<double>(s.x_o, s.rho, s.omega_a, s.phase));

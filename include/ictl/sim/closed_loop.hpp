@@ -33,9 +33,9 @@ class ClosedLoop {
   struct Options {
     /// Actuator limits T_i: tau_i = T_i sat(u_i / T_i). Infinite (the default) means no clipping.
     JointVector torque_limit = JointVector::Constant(std::numeric_limits<Scalar>::infinity());
-    /// Feed the plant's true qdd to the controller, as the stability proofs assume. The command must
-    /// then be affine in qdd; the loop solves the algebraic loop this closes. Needs a plant without
-    /// Coulomb friction and without torque limits.
+    /// Feed the plant's true qdd to the controller, as the stability proofs assume. The command
+    /// must then be affine in qdd; the loop solves the algebraic loop this closes. Needs a plant
+    /// without Coulomb friction and without torque limits.
     bool measured_acceleration = false;
   };
 
@@ -45,10 +45,10 @@ class ClosedLoop {
     MeasurementType measurement;  ///< what the controller saw (q, qd, x, f_e[, qdd])
     Reference reference;
     ControllerState controller_state;
-    ControllerOutput output;     ///< the controller's evaluation, output.u the command
-    JointVector tau;             ///< torque after the actuator limits
-    JointVector qdd;             ///< plant acceleration
-    TaskVector xdot;             ///< end-effector velocity J qd
+    ControllerOutput output;  ///< the controller's evaluation, output.u the command
+    JointVector tau;          ///< torque after the actuator limits
+    JointVector qdd;          ///< plant acceleration
+    TaskVector xdot;          ///< end-effector velocity J qd
   };
 
   ClosedLoop(const Model& plant, const Controller& controller, const Environment& environment,

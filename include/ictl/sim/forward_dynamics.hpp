@@ -3,10 +3,10 @@
 //   M(q) qdd + C(q, qd) qd + g(q) + F_v qd + f_c = tau - J^T(q) f_e.
 //
 // Coulomb friction f_c is resolved with a Karnopp stick band: a joint whose speed is below the band
-// is held (its residual speed decays with the friction's relaxation time) as long as the torque that
-// holds it lies within its Coulomb levels; otherwise it slips at the Coulomb level in the direction
-// it is driven. Writing sign(qd) inside a fixed-step integrator instead makes a joint that should
-// stick chatter and creep at a rate set by the step.
+// is held (its residual speed decays with the friction's relaxation time) as long as the torque
+// that holds it lies within its Coulomb levels; otherwise it slips at the Coulomb level in the
+// direction it is driven. Writing sign(qd) inside a fixed-step integrator instead makes a joint
+// that should stick chatter and creep at a rate set by the step.
 #pragma once
 
 #include <cmath>
@@ -33,8 +33,7 @@ typename Model::JointVector forward_dynamics(const Model& model, const typename 
   const auto& friction = model.friction();
   const JointMatrix M = model.inertia(trig);
   const JointVector b = tau - model.coriolis(trig, qd) - model.gravity(trig) -
-                        model.jacobian(trig).transpose() * fe -
-                        friction.viscous().cwiseProduct(qd);
+                        model.jacobian(trig).transpose() * fe - friction.viscous().cwiseProduct(qd);
 
   if (!friction.has_coulomb()) {
     return M.ldlt().solve(b);
@@ -73,8 +72,8 @@ typename Model::JointVector forward_dynamics(const Model& model, const typename 
         continue;
       }
       const Scalar holding = b(i) - M.row(i).dot(qdd);  // friction needed to hold joint i
-      const Scalar capacity = holding > 0 ? friction.coulomb_positive()(i)
-                                          : friction.coulomb_negative()(i);
+      const Scalar capacity =
+          holding > 0 ? friction.coulomb_positive()(i) : friction.coulomb_negative()(i);
       if (std::abs(holding) > capacity) {
         stuck(i) = false;
         f(i) = friction.coulomb(i, holding);

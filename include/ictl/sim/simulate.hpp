@@ -68,7 +68,8 @@ inline StepGrid make_grid(const SimulationSettings& s) {
 
 /// Integrates `system.derivative(t, x)` from x0 at t = 0 with fixed-step RK4 and calls
 /// `observer(t, x)` at t = 0 and on every logging instant, at step boundaries only (never inside
-/// an RK4 stage). Throws SimulationDiverged when the state becomes non-finite. Returns the final state.
+/// an RK4 stage). Throws SimulationDiverged when the state becomes non-finite. Returns the final
+/// state.
 template <class System, class State, class Observer>
 State simulate(const System& system, const State& x0, const SimulationSettings& settings,
                Observer&& observer) {

@@ -1,0 +1,24 @@
+// One tick of a controller inside a user's fixed-period loop: the command for this tick's
+// measurement, and the controller state advanced by one period with the measurement held
+// (zero-order hold, forward Euler on the state derivative the controller reports). Built on
+// evaluate(), so the loop runs the same law the simulator integrates.
+#pragma once
+
+namespace ictl {
+
+/// \param controller any controller with evaluate(measurement, reference, state)
+/// \param state      the controller's state, advanced in place by dt
+/// \param dt         the loop period [s]
+/// \returns the controller's output for this tick (output.u is the torque to send)
+template <class Controller>
+typename Controller::Output step(const Controller& controller,
+                                 const typename Controller::MeasurementType& measurement,
+                                 const typename Controller::Reference& reference,
+                                 typename Controller::State& state,
+                                 typename Controller::Scalar dt) noexcept {
+  typename Controller::Output out = controller.evaluate(measurement, reference, state);
+  state += dt * out.state_dot;
+  return out;
+}
+
+}  // namespace ictl

@@ -1,0 +1,27 @@
+// Everything of the library in one include.
+#pragma once
+
+#include "ictl/version.hpp"
+
+#include "ictl/core/types.hpp"
+
+#include "ictl/models/friction.hpp"
+#include "ictl/models/two_link_arm.hpp"
+
+#include "ictl/controllers/adaptive_impedance.hpp"
+#include "ictl/controllers/fixed_period.hpp"
+#include "ictl/controllers/potentials.hpp"
+
+#include "ictl/environment/free_space.hpp"
+#include "ictl/environment/ring.hpp"
+
+#include "ictl/trajectories/planar.hpp"
+
+#include "ictl/sim/closed_loop.hpp"
+#include "ictl/sim/forward_dynamics.hpp"
+#include "ictl/sim/rk4.hpp"
+#include "ictl/sim/simulate.hpp"
+
+#include "ictl/io/csv.hpp"
+
+#include "ictl/scenarios/impedance.hpp"

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Regenerates every paper result: installs what is missing, builds in Release, runs all scenarios,
+# writes results/<scenario>.csv and results/figures/*.png at the repository root, prints a summary.
+# Extra arguments go to ictl_reproduce (e.g. --clip, --step 1e-5, a scenario name).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev gnuplot-nox
+build="$root/build/release"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DICTL_BUILD_TESTS=OFF \
+  -DICTL_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j2 --target ictl_reproduce
+echo
+"$build/examples/ictl_reproduce" --out "$root/results" "$@"
+echo
+"$root/scripts/render_figures.sh" "$root/results"
+echo "CSV files in $root/results"
