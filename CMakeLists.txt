@@ -16,6 +16,13 @@ option(ICTL_BUILD_EXAMPLES "Build the example and reproduction programs" ${_ictl
 option(ICTL_BUILD_BENCHMARKS "Build the Google Benchmark programs (if benchmark is found)" ${_ictl_top})
 option(ICTL_WERROR "Treat compiler warnings as errors" OFF)
 
+# The project's own programs build as strict C++17; users' projects only need cxx_std_17 (below).
+if(NOT DEFINED CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -49,10 +49,18 @@ double number(const std::string& flag, const char* text) {
 }
 
 void apply(const Options& o, ictl::scenarios::ImpedanceScenario& s) {
-  if (o.step) s.step = *o.step;
-  if (o.duration) s.duration = *o.duration;
-  if (o.clip) s.clip_torque = *o.clip;
-  if (o.no_friction) s.friction = false;
+  if (o.step) {
+    s.step = *o.step;
+  }
+  if (o.duration) {
+    s.duration = *o.duration;
+  }
+  if (o.clip) {
+    s.clip_torque = *o.clip;
+  }
+  if (o.no_friction) {
+    s.friction = false;
+  }
   if (o.ring_phase && s.path == ictl::scenarios::ImpedanceScenario::Path::ring) {
     s.phase = *o.ring_phase;
   }
@@ -85,7 +93,9 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
     csv.end_row();
 
     ++rows;
-    if (sig.t == 0) V0 = V;
+    if (sig.t == 0) {
+      V0 = V;
+    }
     Vend = V;
     u_peak1 = std::max(u_peak1, std::abs(sig.output.u(0)));
     u_peak2 = std::max(u_peak2, std::abs(sig.output.u(1)));
@@ -93,7 +103,9 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
     tau_peak2 = std::max(tau_peak2, std::abs(sig.tau(1)));
     faults += sig.output.status != ictl::ControlStatus::ok;
     const double fe = sig.measurement.fe.norm();
-    if (fe > 0) ++contact;
+    if (fe > 0) {
+      ++contact;
+    }
     if (sig.t >= 1.0) {  // after the initial transient
       fe_min = std::min(fe_min, fe);
       fe_max = std::max(fe_max, fe);
@@ -123,7 +135,9 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
     std::printf("  contact in %.1f%% of samples; |f_e| for t >= 1 s in [%.3g, %.3g] N\n",
                 100.0 * static_cast<double>(contact) / static_cast<double>(rows), fe_min, fe_max);
   }
-  if (faults) std::printf("  controller faults: %zu samples\n", faults);
+  if (faults) {
+    std::printf("  controller faults: %zu samples\n", faults);
+  }
   std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
 }
 
@@ -135,34 +149,39 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
-      if (i + 1 >= argc) usage((a + " needs a value").c_str());
+      if (i + 1 >= argc) {
+        usage((a + " needs a value").c_str());
+      }
       return argv[++i];
     };
-    if (a == "--out")
+    if (a == "--out") {
       o.out = value();
-    else if (a == "--suffix")
+    } else if (a == "--suffix") {
       o.suffix = value();
-    else if (a == "--step")
+    } else if (a == "--step") {
       o.step = number(a, value());
-    else if (a == "--duration")
+    } else if (a == "--duration") {
       o.duration = number(a, value());
-    else if (a == "--clip")
+    } else if (a == "--clip") {
       o.clip = true;
-    else if (a == "--no-clip")
+    } else if (a == "--no-clip") {
       o.clip = false;
-    else if (a == "--no-friction")
+    } else if (a == "--no-friction") {
       o.no_friction = true;
-    else if (a == "--ring-phase")
+    } else if (a == "--ring-phase") {
       o.ring_phase = number(a, value());
-    else if (a == "--potential") {
+    } else if (a == "--potential") {
       o.potential = value();
-      if (*o.potential != "pd" && *o.potential != "tanh") usage("--potential is pd or tanh");
-    } else if (a == "-h" || a == "--help")
+      if (*o.potential != "pd" && *o.potential != "tanh") {
+        usage("--potential is pd or tanh");
+      }
+    } else if (a == "-h" || a == "--help") {
       usage("help");
-    else if (!a.empty() && a[0] == '-')
+    } else if (!a.empty() && a[0] == '-') {
       usage(("unknown option " + a).c_str());
-    else
+    } else {
       names.push_back(a);
+    }
   }
 
   const std::map<std::string, std::function<void()>> scenarios = {
@@ -174,13 +193,17 @@ int main(int argc, char** argv) {
   };
   if (names.empty() || (names.size() == 1 && names[0] == "all")) {
     names.clear();
-    for (const auto& kv : scenarios) names.push_back(kv.first);
+    for (const auto& kv : scenarios) {
+      names.push_back(kv.first);
+    }
   }
   try {
     std::filesystem::create_directories(o.out);
     for (const auto& n : names) {
       const auto it = scenarios.find(n);
-      if (it == scenarios.end()) usage(("unknown scenario " + n).c_str());
+      if (it == scenarios.end()) {
+        usage(("unknown scenario " + n).c_str());
+      }
       it->second();
     }
   } catch (const std::exception& e) {

@@ -120,7 +120,9 @@ TEST(AdaptiveImpedance, FiltersHaveTheirTransferFunctions) {
     return Controller::State(ctrl.evaluate(mt, {}, st).state_dot);
   };
   const double h = 1e-3;
-  for (int k = 0; k < 4000; ++k) s = ictl::rk4_step(f, k * h, s, h);  // 4 s
+  for (int k = 0; k < 4000; ++k) {
+    s = ictl::rk4_step(f, k * h, s, h);  // 4 s
+  }
   m.x = x0 + 4.0 * xdot;
   EXPECT_LT((Vec2(s.x_fe()) - g.K_d.cwiseInverse().cwiseProduct(m.fe)).norm(), 1e-6);
   EXPECT_LT((g.lambda * (m.x - Vec2(s.w())) - xdot).norm(), 1e-9);
@@ -186,8 +188,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "K_P must be a positive definite diagonal matrix"}),
     [](const ::testing::TestParamInfo<BadGain>& info) {
       std::string n = info.param.what;
-      for (auto& ch : n)
+      for (auto& ch : n) {
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
       return n;
     });
 

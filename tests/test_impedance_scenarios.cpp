@@ -27,7 +27,9 @@ struct Sample {
 const std::vector<Sample>& trace(const ImpedanceScenario& s) {
   static std::map<std::string, std::vector<Sample>> cache;
   auto it = cache.find(s.name);
-  if (it != cache.end()) return it->second;
+  if (it != cache.end()) {
+    return it->second;
+  }
   std::vector<Sample> out;
   ictl::scenarios::run(s, [&](const auto& /*loop*/, const auto& sig) {
     out.push_back({sig.t, sig.measurement.x, sig.reference.x, sig.output.xi, sig.measurement.fe,
@@ -40,8 +42,11 @@ const std::vector<Sample>& trace(const ImpedanceScenario& s) {
 template <class F>
 double max_over(const std::vector<Sample>& tr, double t0, double t1, F f) {
   double m = -INFINITY;
-  for (const auto& s : tr)
-    if (s.t >= t0 && s.t <= t1) m = std::max(m, f(s));
+  for (const auto& s : tr) {
+    if (s.t >= t0 && s.t <= t1) {
+      m = std::max(m, f(s));
+    }
+  }
   return m;
 }
 
@@ -61,7 +66,9 @@ const ImpedanceScenario& t2_printed() {
 TEST(ImpedanceTest1, RunsTheWholeTenSecondsWithoutAFault) {
   const auto& tr = trace(t1());
   ASSERT_EQ(tr.size(), 10001u);
-  for (const auto& s : tr) ASSERT_TRUE(s.ok) << "t = " << s.t;
+  for (const auto& s : tr) {
+    ASSERT_TRUE(s.ok) << "t = " << s.t;
+  }
 }
 
 TEST(ImpedanceTest1, ImpedanceErrorSettlesInAFewMillimetres) {
@@ -100,7 +107,9 @@ void expect_dynamic_estimates_bounded(const std::vector<Sample>& tr) {
                 band);
     EXPECT_LT(e, band) << "theta_d" << i + 1;
   }
-  for (const auto& s : tr) ASSERT_TRUE(s.thd.allFinite() && s.thk.allFinite());
+  for (const auto& s : tr) {
+    ASSERT_TRUE(s.thd.allFinite() && s.thk.allFinite());
+  }
 }
 
 TEST(ImpedanceTest1, DynamicEstimatesStayBounded) {
@@ -115,8 +124,11 @@ TEST(ImpedanceTest2, ContactIsKeptAfterTheFirstImpact) {
   // free sample at 98 ms); from then on f_e > 0 at every sample for 9.9 s.
   const auto& tr = trace(t2());
   double last_free = -1;
-  for (const auto& s : tr)
-    if (s.fe.norm() == 0) last_free = s.t;
+  for (const auto& s : tr) {
+    if (s.fe.norm() == 0) {
+      last_free = s.t;
+    }
+  }
   std::printf("last sample without contact: t = %.3f s\n", last_free);
   EXPECT_LT(last_free, 0.1);
 }
@@ -127,7 +139,9 @@ TEST(ImpedanceTest2, ContactForceIsContinuous) {
   const auto& tr = trace(t2());
   double jump = 0, fmin = INFINITY;
   for (std::size_t k = 1; k < tr.size(); ++k) {
-    if (tr[k].t < 1.0) continue;
+    if (tr[k].t < 1.0) {
+      continue;
+    }
     jump = std::max(jump, (tr[k].fe - tr[k - 1].fe).norm());
     fmin = std::min(fmin, tr[k].fe.norm());
   }
@@ -175,8 +189,11 @@ TEST(ImpedanceTest2AsPrinted, RegainsContactWithinASecondAndKeepsIt) {
   // s.
   const auto& tr = trace(t2_printed());
   double last_free = -1;
-  for (const auto& s : tr)
-    if (s.fe.norm() == 0) last_free = s.t;
+  for (const auto& s : tr) {
+    if (s.fe.norm() == 0) {
+      last_free = s.t;
+    }
+  }
   const double xi = max_over(tr, 2.0, 10.0, [](const Sample& s) { return s.xi.norm(); });
   std::printf("last sample without contact: t = %.3f s; max |xi~| over [2, 10] s = %.3g m\n",
               last_free, xi);

@@ -37,8 +37,12 @@ struct Mutant : Law {
   using Law::Law;
   Output evaluate(const MeasurementType& m, const Reference& r, const State& s) const noexcept {
     Output o = Law::evaluate(m, r, s);
-    if (F == Flip::theta_d) o.state_dot.theta_d_hat() *= -1.0;
-    if (F == Flip::theta_k) o.state_dot.theta_k_hat() *= -1.0;
+    if (F == Flip::theta_d) {
+      o.state_dot.theta_d_hat() *= -1.0;
+    }
+    if (F == Flip::theta_k) {
+      o.state_dot.theta_k_hat() *= -1.0;
+    }
     return o;
   }
 };

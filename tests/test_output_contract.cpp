@@ -21,7 +21,9 @@ std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
   std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  while (std::getline(ss, cell, ',')) {
+    out.push_back(cell);
+  }
   return out;
 }
 
@@ -69,11 +71,16 @@ TEST_F(OutputContract, ColumnsRowsAndPrecision) {
         << "missing column " << col;
   }
   // Names are unique, so a reader can find each by name.
-  for (std::size_t i = 0; i < header.size(); ++i)
-    for (std::size_t j = i + 1; j < header.size(); ++j) EXPECT_NE(header[i], header[j]);
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    for (std::size_t j = i + 1; j < header.size(); ++j) {
+      EXPECT_NE(header[i], header[j]);
+    }
+  }
 
   std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) rows.push_back(split(line));
+  while (std::getline(in, line)) {
+    rows.push_back(split(line));
+  }
   ASSERT_EQ(rows.size(), 51u);  // 0 .. 50 ms
   for (std::size_t k = 0; k < rows.size(); ++k) {
     ASSERT_EQ(rows[k].size(), header.size());

@@ -62,7 +62,9 @@ TEST(Simulate, LogsEveryPeriodAtStepBoundariesFromTimeZero) {
   std::vector<double> times;
   ictl::simulate(Oscillator{}, Vec2(1, 0), s, [&](double t, const Vec2&) { times.push_back(t); });
   ASSERT_EQ(times.size(), 51u);
-  for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], 1e-3 * i, 1e-15);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    EXPECT_NEAR(times[i], 1e-3 * i, 1e-15);
+  }
 }
 
 TEST(Simulate, LogsEveryStepWhenTheStepIsLongerThanTheLogPeriod) {

@@ -22,7 +22,9 @@ class Random {
   Vec2 vec2(double lo, double hi) { return Vec2(uniform(lo, hi), uniform(lo, hi)); }
   Arm::DynParams dyn() {
     Arm::DynParams d;
-    for (int i = 0; i < 5; ++i) d(i) = uniform(-5, 5);
+    for (int i = 0; i < 5; ++i) {
+      d(i) = uniform(-5, 5);
+    }
     return d;
   }
 
@@ -153,7 +155,9 @@ TEST(TwoLinkArm, BodyDataReproduceTable1) {
       Arm::dynamics_from_bodies(23.902, 3.880, 0.45, 0.091, 0.048, 1.266, 0.093, 9.81);
   const Arm::DynParams table = Arm::table1_dynamics();
   const Arm::DynParams tol = (Arm::DynParams() << 1e-3, 1e-3, 1e-3, 2e-3, 3e-3).finished();
-  for (int i = 0; i < 5; ++i) EXPECT_NEAR(d(i), table(i), tol(i)) << "theta_d" << i + 1;
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(d(i), table(i), tol(i)) << "theta_d" << i + 1;
+  }
 }
 
 TEST(TwoLinkArm, InertiaIsPositiveDefiniteForTable1AndRejectedOtherwise) {

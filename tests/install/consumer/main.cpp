@@ -1,8 +1,9 @@
 #include <cstdio>
+#include <exception>
 
 #include <ictl/ictl.hpp>
 
-int main() {
+int main() try {
   using Arm = ictl::TwoLinkArm<double>;
   const auto s = ictl::scenarios::impedance_t1_lissajous();
   const ictl::AdaptiveImpedanceController<Arm> law(ictl::PdPotential<double, 2>(s.K_P), s.gains,
@@ -15,4 +16,7 @@ int main() {
   const auto out = law.evaluate(m, {}, law.initial_state(m));
   std::printf("ictl %s: u = (%g, %g)\n", ICTL_VERSION_STRING, out.u(0), out.u(1));
   return out.status == ictl::ControlStatus::ok ? 0 : 1;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "%s\n", e.what());
+  return 1;
 }

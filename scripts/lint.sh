@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Checks the code against .clang-format and .clang-tidy; fails on any finding.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev clang-format clang-tidy
+cd "$root"
+mapfile -t files < <(git ls-files '*.hpp' '*.cpp')
+clang-format --dry-run -Werror "${files[@]}"
+build="$root/build/lint"
+cmake -S "$root" -B "$build" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DICTL_BUILD_BENCHMARKS=OFF >/dev/null
+# Headers are checked through the sources that include them (HeaderFilterRegex).
+# clang-tidy reports its suppressed (system header) warnings as a count on stderr: filtered out.
+git ls-files 'examples/*.cpp' 'tests/*.cpp' 'bench/*.cpp' |
+  xargs -P 2 -n 1 clang-tidy -p "$build" --quiet 2> >(grep -v "warnings generated" >&2)
+echo "lint: clean"
