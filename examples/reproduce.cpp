@@ -17,6 +17,7 @@
 
 #include "ictl/io/csv.hpp"
 #include "ictl/scenarios/impedance.hpp"
+#include "ictl/scenarios/stiffness.hpp"
 
 namespace {
 
@@ -141,6 +142,98 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
 }
 
+void apply(const Options& o, ictl::scenarios::StiffnessScenario& s) {
+  if (o.step) s.step = *o.step;
+  if (o.duration) s.duration = *o.duration;
+}
+
+// |det J| of ROTRADI over the q2-q3 plane at q1 = -5 deg, for [SS] Fig. 11.
+void write_singularity_map(const std::string& path) {
+  ictl::CsvWriter csv(path);
+  const ictl::Rotradi<double> arm;
+  for (int i = 0; i <= 180; ++i) {
+    for (int j = 0; j <= 180; ++j) {
+      const double q2 = -M_PI + 2 * M_PI * i / 180.0, q3 = -M_PI + 2 * M_PI * j / 180.0;
+      auto& row = csv.begin_row();
+      row.add("q2", q2);
+      row.add("q3", q3);
+      row.add("detJ",
+              arm.jacobian(arm.trig(Eigen::Vector3d(-5 * M_PI / 180, q2, q3))).determinant());
+      csv.end_row();
+    }
+  }
+  csv.close();
+}
+
+// Runs one stiffness scenario, writes its CSV (with V of (29)) and prints its summary.
+void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
+  apply(o, s);
+  const std::string path = (std::filesystem::path(o.out) / (s.name + o.suffix + ".csv")).string();
+  ictl::CsvWriter csv(path);
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero(), xbar_end = Eigen::Vector3d::Zero(),
+                  fe_end = Eigen::Vector3d::Zero();
+  Eigen::Vector3d residual = Eigen::Vector3d::Zero();
+  double margin = INFINITY, V_rise = 0, V_prev = NAN, fe_max = 0;
+  std::size_t rows = 0, faults = 0;
+  std::string design;
+
+  ictl::scenarios::run(s, [&](const auto& loop, const auto& sig) {
+    const auto& ctrl = loop.controller();
+    const auto& env = loop.environment();
+    const Eigen::Vector3d q = sig.measurement.q, qd = sig.measurement.qd;
+    const auto trig = loop.plant().trig(q);
+    const Eigen::Vector3d xbar_star = ctrl.equilibrium(env, sig.reference.x);
+    const double V0 =
+        ctrl.proportional_potential(xbar_star) + env.potential(sig.reference.x + xbar_star);
+    const double V = 0.5 * qd.dot(loop.plant().inertia(trig) * qd) +
+                     ctrl.proportional_potential(sig.output.xbar) +
+                     env.potential(sig.measurement.x) - V0;  // (29)
+    auto& row = csv.begin_row();
+    loop.record(sig, row);
+    row.add("V", V);
+    csv.end_row();
+
+    ++rows;
+    if (design.empty()) design = ctrl.design().report();
+    for (int i = 0; i < 3; ++i) {
+      peak(i) = std::max(peak(i), std::abs(sig.output.u(i)));
+      margin = std::min(margin, s.T(i) - std::abs(sig.output.u(i)));
+    }
+    if (!std::isnan(V_prev) && !s.tracking()) V_rise = std::max(V_rise, V - V_prev);
+    V_prev = V;
+    fe_max = std::max(fe_max, sig.measurement.fe.norm());
+    faults += sig.output.status != ictl::ControlStatus::ok;
+    xbar_end = sig.output.xbar;
+    fe_end = sig.measurement.fe;
+    Eigen::Vector3d sP;
+    for (int j = 0; j < 3; ++j) sP(j) = ctrl.s_P()[j](ctrl.gains().K_P(j) * sig.output.xbar(j));
+    residual = sig.measurement.fe + sP;  // (26): f_e = -s_P(K_P xbar) at rest
+  });
+  csv.close();
+
+  std::printf("%s%s: %.1f s at h = %g s, %s\n", s.name.c_str(), o.suffix.c_str(), s.duration,
+              s.step, s.form == ictl::StiffnessForm::sp_sd ? "SP-SD" : "SPD");
+  std::printf("  design: %s%s\n", design.c_str(),
+              s.rule == ictl::DesignRule::remark2 ? " [scenario opts into Remark 2]" : "");
+  std::printf(
+      "  peak |u| = (%.4g, %.4g, %.4g) against T = (%.4g, %.4g, %.4g): smallest margin %.4g, %s\n",
+      peak(0), peak(1), peak(2), s.T(0), s.T(1), s.T(2), margin,
+      margin > 0 ? "the actuators never saturate" : "THE ACTUATORS SATURATE");
+  std::printf(
+      "  final x - x_d = (%.4g, %.4g, %.4g) m, f_e = (%.4g, %.4g, %.4g) N (max |f_e| %.4g N)\n",
+      xbar_end(0), xbar_end(1), xbar_end(2), fe_end(0), fe_end(1), fe_end(2), fe_max);
+  std::printf("  final |f_e + s_P(K_P xbar)| = %.3g N (equilibrium (26))\n", residual.norm());
+  if (!s.tracking()) std::printf("  largest increase of V between samples: %.3g\n", V_rise);
+  if (faults) std::printf("  controller faults: %zu samples\n", faults);
+  std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
+  if (s.name == "stiffness_t3a_rotradi") {
+    const std::string map =
+        (std::filesystem::path(o.out) / "stiffness_t3a_rotradi_singularity.csv").string();
+    write_singularity_map(map);
+    std::printf("  -> %s (|det J| over q2, q3 for Fig. 11)\n", map.c_str());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -190,6 +283,14 @@ int main(int argc, char** argv) {
       {"impedance_t2_ring", [&] { run_impedance(ictl::scenarios::impedance_t2_ring(), o); }},
       {"impedance_t2_ring_phased",
        [&] { run_impedance(ictl::scenarios::impedance_t2_ring_phased(), o); }},
+      {"stiffness_t1_rotradi", [&] { run_stiffness(ictl::scenarios::stiffness_t1_rotradi(), o); }},
+      {"stiffness_t1_scara", [&] { run_stiffness(ictl::scenarios::stiffness_t1_scara(), o); }},
+      {"stiffness_t2_rotradi", [&] { run_stiffness(ictl::scenarios::stiffness_t2_rotradi(), o); }},
+      {"stiffness_t2_scara", [&] { run_stiffness(ictl::scenarios::stiffness_t2_scara(), o); }},
+      {"stiffness_t3a_rotradi",
+       [&] { run_stiffness(ictl::scenarios::stiffness_t3a_rotradi(), o); }},
+      {"stiffness_t3b_rotradi",
+       [&] { run_stiffness(ictl::scenarios::stiffness_t3b_rotradi(), o); }},
   };
   if (names.empty() || (names.size() == 1 && names[0] == "all")) {
     names.clear();

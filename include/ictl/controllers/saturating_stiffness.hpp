@@ -1,0 +1,244 @@
+// Saturating stiffness control with bounded inputs, [SS] (9) applied in joint space by (7):
+//
+//   u = J^T(q) u_x,   u_x = -s_d(xbar, xd) - s_P(K_P xbar) + g_x,   xbar = x - x_d,
+//
+// so u = J^T(q) [-s_d(xbar, xd) - s_P(K_P xbar)] + g(q), with s_P = (sigma_P1, ..., sigma_Pp)
+// strictly increasing generalized saturations of bounds M_Pj and
+//
+//   SP-SD (20): s_d = s_D(K_D xd),                    bounds: sqrt(sum (M_Pj + M_Dj)^2) < u_M  (22)
+//   SPD   (23): s_d = s_P(K_P xbar + K_D xd) - s_P(K_P xbar),   sqrt(sum M_Pj^2) < u_M       (24)
+//
+// with u_M = min_i (T_i - B_gi)/B_Ji (19). Then |u_i| < T_i (16) for every state: the actuator
+// saturation (2) never engages. Remark 2 notes (19) is only sufficient; the design check reports
+// both readings, and a controller that fails (22)/(24) is built only when its user opts into
+// Remark 2 (then the largest (T_i - B_gi)/B_Ji must still exceed the bound).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include <Eigen/LU>
+
+#include "ictl/core/types.hpp"
+#include "ictl/core/validate.hpp"
+#include "ictl/saturation/functions.hpp"
+
+namespace ictl {
+
+enum class StiffnessForm {
+  sp_sd,  ///< (20): s_d = s_D(K_D xd)
+  spd     ///< (23): s_d = s_P(K_P xbar + K_D xd) - s_P(K_P xbar)
+};
+
+/// Which reading of the bound u_M a controller must meet.
+enum class DesignRule {
+  sufficient,  ///< u_M = min_i (T_i - B_gi)/B_Ji, (19): |u_i| < T_i guaranteed
+  remark2      ///< u_M = max_i (T_i - B_gi)/B_Ji, as [SS] Test 3b reads Remark 2: not guaranteed
+};
+
+/// The design check of (19) with (22) or (24), in both readings.
+template <typename Scalar, int N>
+struct SaturationDesign {
+  Vector<Scalar, N> headroom;  ///< (T_i - B_gi)/B_Ji
+  Scalar u_M = 0;              ///< (19): the smallest headroom
+  Scalar u_M_remark2 = 0;      ///< the largest headroom
+  Scalar demand = 0;           ///< sqrt(sum (M_Pj + M_Dj)^2), (22), or sqrt(sum M_Pj^2), (24)
+  StiffnessForm form = StiffnessForm::sp_sd;
+
+  bool sufficient() const { return demand < u_M; }
+  bool remark2() const { return demand < u_M_remark2; }
+
+  std::string report() const {
+    std::ostringstream os;
+    os.precision(5);
+    os << (form == StiffnessForm::sp_sd ? "(22) sqrt(sum (M_Pj + M_Dj)^2) = "
+                                        : "(24) sqrt(sum M_Pj^2) = ")
+       << demand << "; (T_i - B_gi)/B_Ji = (";
+    for (int i = 0; i < N; ++i) {
+      os << (i ? ", " : "") << headroom(i);
+    }
+    os << "); against u_M = min = " << u_M << " (19): " << (sufficient() ? "holds" : "fails")
+       << "; against the largest, " << u_M_remark2
+       << " (Remark 2): " << (remark2() ? "holds" : "fails");
+    return os.str();
+  }
+};
+
+/// Computes the design check from the limits T, the bounds B_g (Property 1) and B_J (Property 2)
+/// and the saturation bounds M_P, M_D (M_D unused for SPD).
+template <typename Scalar, int N, int M>
+SaturationDesign<Scalar, N> saturation_design(const Vector<Scalar, N>& T,
+                                              const Vector<Scalar, N>& B_g,
+                                              const Vector<Scalar, N>& B_J,
+                                              const Vector<Scalar, M>& M_P,
+                                              const Vector<Scalar, M>& M_D, StiffnessForm form) {
+  SaturationDesign<Scalar, N> d;
+  d.form = form;
+  d.headroom = (T - B_g).cwiseQuotient(B_J);
+  d.u_M = d.headroom.minCoeff();
+  d.u_M_remark2 = d.headroom.maxCoeff();
+  d.demand = form == StiffnessForm::sp_sd ? (M_P + M_D).norm() : M_P.norm();
+  return d;
+}
+
+/// The controller of [SS] for any model with position, jacobian, gravity, gravity_bound and
+/// jacobian_bound (ictl::Rotradi, ictl::Scara). Stateless: kStateSize = 0.
+template <class Model, class SatP = LinearTanhSaturation<typename Model::Scalar>,
+          class SatD = HardSaturation<typename Model::Scalar>>
+class SaturatingStiffnessController {
+ public:
+  using Scalar = typename Model::Scalar;
+  static constexpr int N = Model::kDof;
+  static constexpr int M = Model::kTaskDim;
+  static_assert(SatP::strictly_increasing(), "(10): the sigma_Pj must be strictly increasing");
+
+  using JointVector = Vector<Scalar, N>;
+  using TaskVector = Vector<Scalar, M>;
+  using State = Vector<Scalar, 0>;
+  static constexpr int kStateSize = 0;
+  using MeasurementType = Measurement<Scalar, N, M>;
+  using Reference = TaskReference<Scalar, M>;
+
+  struct Gains {
+    StiffnessForm form = StiffnessForm::sp_sd;
+    TaskVector K_P;  ///< diagonal of K_P [N/m]
+    TaskVector K_D;  ///< diagonal of K_D [N s/m]
+    JointVector T;   ///< actuator limits T_i of (2) [N m or N]
+    DesignRule rule = DesignRule::sufficient;
+  };
+
+  struct Output {
+    JointVector u = JointVector::Zero();   ///< command of (7)
+    State state_dot;                       ///< empty: the law has no state
+    TaskVector u_x = TaskVector::Zero();   ///< task-space command without g_x: -s_d - s_P
+    TaskVector xbar = TaskVector::Zero();  ///< x - x_d
+    ControlStatus status = ControlStatus::ok;
+  };
+
+  /// \throws std::invalid_argument for non positive definite K_P, K_D, limits T_i <= B_gi, or a
+  ///         design that fails (22)/(24) under the chosen rule (the message gives both readings).
+  SaturatingStiffnessController(const Model& model, const Gains& gains,
+                                const std::array<SatP, M>& s_P, const std::array<SatD, M>& s_D)
+      : model_(model), gains_(gains), s_P_(s_P), s_D_(s_D) {
+    constexpr const char* where = "ictl::SaturatingStiffnessController";
+    detail::require_positive_diagonal(where, "K_P", gains.K_P);
+    detail::require_positive_diagonal(where, "K_D", gains.K_D);
+    detail::require_positive_diagonal(where, "T", gains.T);
+    const JointVector B_g = model.gravity_bound();
+    const JointVector B_J = model.jacobian_bound();
+    for (int i = 0; i < N; ++i) {
+      if (!(gains.T(i) > B_g(i))) {
+        detail::fail(where, ": T_", i + 1, " = ", gains.T(i), " must exceed the gravity bound B_g",
+                     i + 1, " = ", B_g(i), " (19)");
+      }
+    }
+    design_ =
+        saturation_design<Scalar, N, M>(gains.T, B_g, B_J, bounds(s_P), bounds(s_D), gains.form);
+    if (!design_.sufficient()) {
+      if (gains.rule == DesignRule::sufficient) {
+        detail::fail(where,
+                     ": the saturation bounds do not guarantee |u_i| < T_i: ", design_.report(),
+                     ". Lower M_P/M_D, or opt into Remark 2 with DesignRule::remark2");
+      }
+      if (!design_.remark2()) {
+        detail::fail(where,
+                     ": the saturation bounds fail even the Remark 2 reading: ", design_.report());
+      }
+    }
+  }
+
+  const Model& model() const { return model_; }
+  const Gains& gains() const { return gains_; }
+  const SaturationDesign<Scalar, N>& design() const { return design_; }
+  const std::array<SatP, M>& s_P() const { return s_P_; }
+
+  State initial_state(const MeasurementType& /*m*/) const { return State(); }
+
+  Output evaluate(const MeasurementType& m, const Reference& ref,
+                  const State& /*s*/) const noexcept {
+    Output out;
+    const typename Model::Trig trig = Model::trig(m.q);
+    const Matrix<Scalar, M, N> J = model_.jacobian(trig);
+    const TaskVector xd = J * m.qd;
+    out.xbar = m.x - ref.x;
+    const TaskVector kx = gains_.K_P.cwiseProduct(out.xbar);
+    if (gains_.form == StiffnessForm::sp_sd) {
+      for (int j = 0; j < M; ++j) {  // (20): -s_D(K_D xd) - s_P(K_P xbar)
+        out.u_x(j) = -s_D_[j](gains_.K_D(j) * xd(j)) - s_P_[j](kx(j));
+      }
+    } else {
+      for (int j = 0; j < M; ++j) {  // (23): -s_P(K_P xbar + K_D xd)
+        out.u_x(j) = -s_P_[j](kx(j) + gains_.K_D(j) * xd(j));
+      }
+    }
+    out.u = J.transpose() * out.u_x + model_.gravity(trig);  // (7) with J^T g_x = g
+    if (!out.u.allFinite()) {
+      out.u.setZero();
+      out.status = ControlStatus::non_finite;
+    }
+    return out;
+  }
+
+  JointVector compute(const MeasurementType& m, const Reference& ref) const noexcept {
+    return evaluate(m, ref, State()).u;
+  }
+
+  /// sum_j integral_0^{xbar_j} sigma_Pj(k_Pj r) dr: the potential of the proportional action in
+  /// (29).
+  Scalar proportional_potential(const TaskVector& xbar) const {
+    Scalar v(0);
+    for (int j = 0; j < M; ++j) {
+      v += s_P_[j].integral(gains_.K_P(j) * xbar(j)) / gains_.K_P(j);
+    }
+    return v;
+  }
+
+  /// The equilibrium offset xbar* of (26)-(27) against an environment: solves
+  /// f_e(x_d + xbar) + s_P(K_P xbar) = 0 by Newton's method (for analysis, not the real-time path).
+  template <class Environment>
+  TaskVector equilibrium(const Environment& env, const TaskVector& x_d) const {
+    TaskVector xbar = TaskVector::Zero();
+    for (int it = 0; it < 100; ++it) {
+      const TaskVector x = x_d + xbar;
+      TaskVector F = env.force(x, TaskVector::Zero());
+      Matrix<Scalar, M, M> dF = env.force_gradient(x);
+      for (int j = 0; j < M; ++j) {
+        F(j) += s_P_[j](gains_.K_P(j) * xbar(j));
+        dF(j, j) += s_P_[j].derivative(gains_.K_P(j) * xbar(j)) * gains_.K_P(j);
+      }
+      const TaskVector step = dF.partialPivLu().solve(F);
+      xbar -= step;
+      if (step.norm() < Scalar(1e-14)) {
+        break;
+      }
+    }
+    return xbar;
+  }
+
+  template <class Row>
+  void record(const Output& out, const State& /*s*/, Row& row) const {
+    row.add("xbar", out.xbar);
+    row.add("ux", out.u_x);
+    row.add("status", static_cast<double>(static_cast<int>(out.status)));
+  }
+
+ private:
+  template <class Sat>
+  static TaskVector bounds(const std::array<Sat, M>& s) {
+    TaskVector b;
+    for (int j = 0; j < M; ++j) {
+      b(j) = s[j].bound();
+    }
+    return b;
+  }
+
+  Model model_;
+  Gains gains_;
+  std::array<SatP, M> s_P_;
+  std::array<SatD, M> s_D_;
+  SaturationDesign<Scalar, N> design_;
+};
+
+}  // namespace ictl
