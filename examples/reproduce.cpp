@@ -191,6 +191,10 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
     auto& row = csv.begin_row();
     loop.record(sig, row);
     row.add("V", V);
+    // Desired force for "force error" ([SS] Figs. 2, 5): the contact force at the equilibrium (26)
+    // for the current x_d.
+    row.add("fd", env.force(sig.reference.x + xbar_star, Eigen::Vector3d::Zero()));
+    row.add("limit", s.T);
     csv.end_row();
 
     ++rows;

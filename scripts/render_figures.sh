@@ -38,4 +38,22 @@ for v in "" _printed; do
   fig impedance_fig08$v.png dynamic_estimates.gp   $csv "$label"
   fig impedance_fig09$v.png impedance_fig09.gp     $csv "$label"
 done
+# [SS]: Figs. 1-15.
+fig stiffness_fig01.png stiffness_errors.gp  stiffness_t1_rotradi.csv "Test 1, ROTRADI"
+fig stiffness_fig02.png stiffness_force.gp   stiffness_t1_rotradi.csv "Test 1, ROTRADI"
+fig stiffness_fig03.png stiffness_torques.gp stiffness_t1_rotradi.csv "Test 1, ROTRADI"
+fig stiffness_fig04.png stiffness_errors.gp  stiffness_t1_scara.csv   "Test 1, SCARA"
+fig stiffness_fig05.png stiffness_force.gp   stiffness_t1_scara.csv   "Test 1, SCARA"
+fig stiffness_fig06.png stiffness_torques.gp stiffness_t1_scara.csv   "Test 1, SCARA" N
+fig stiffness_fig07.png stiffness_path.gp    stiffness_t2_rotradi.csv "Test 2, ROTRADI"
+fig stiffness_fig08.png stiffness_path.gp    stiffness_t2_scara.csv   "Test 2, SCARA"
+fig stiffness_fig09.png stiffness_errors.gp  stiffness_t2_rotradi.csv "Test 2, ROTRADI"
+fig stiffness_fig10.png stiffness_torques.gp stiffness_t2_rotradi.csv "Test 2, ROTRADI"
+fig stiffness_fig11.png stiffness_singularity.gp stiffness_t3a_rotradi.csv "Test 3a" \
+    "$results/stiffness_t3a_rotradi_singularity.csv"
+fig stiffness_fig12.png stiffness_errors.gp  stiffness_t3a_rotradi.csv "Test 3a, ROTRADI"
+fig stiffness_fig13.png stiffness_torques.gp stiffness_t3a_rotradi.csv "Test 3a, ROTRADI"
+fig stiffness_fig14.png stiffness_errors.gp  stiffness_t3b_rotradi.csv "Test 3b, ROTRADI"
+fig stiffness_fig15.png stiffness_torques.gp stiffness_t3b_rotradi.csv "Test 3b, ROTRADI (T_2 = 125 N m)"
+
 echo "figures in $figures"

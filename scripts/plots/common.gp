@@ -6,6 +6,8 @@ set datafile separator comma
 set terminal pngcairo size 1000,700 enhanced font "Sans,12" linewidth 1.5
 set output out
 set grid lc rgb "#dddddd"
+set autoscale xfix
+set format y "%g"
 set key top right box opaque spacing 1.3
 set style line 1 lc rgb "#1f77b4" lw 2
 set style line 2 lc rgb "#d62728" lw 2
