@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "ictl/core/math.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 
@@ -48,7 +49,7 @@ class TanhPotential {
   Scalar value(const TaskVector& xi) const {
     Scalar u(0);
     for (int i = 0; i < M; ++i) {
-      u += kp_(i) * log_cosh(xi(i));
+      u += kp_(i) * detail::log_cosh(xi(i));
     }
     return u;
   }
@@ -57,11 +58,6 @@ class TanhPotential {
   }
 
  private:
-  // ln cosh(a) = |a| + ln(1 + e^{-2|a|}) - ln 2, finite for every finite a.
-  static Scalar log_cosh(Scalar a) {
-    const Scalar b = std::abs(a);
-    return b + std::log1p(std::exp(Scalar(-2) * b)) - std::log(Scalar(2));
-  }
   TaskVector kp_;
 };
 

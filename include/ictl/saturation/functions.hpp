@@ -9,18 +9,10 @@
 
 #include <cmath>
 
+#include "ictl/core/math.hpp"
 #include "ictl/core/validate.hpp"
 
 namespace ictl {
-
-namespace detail {
-// ln cosh(a) without overflow: |a| + ln(1 + e^{-2|a|}) - ln 2.
-template <typename Scalar>
-Scalar log_cosh(Scalar a) {
-  const Scalar b = std::abs(a);
-  return b + std::log1p(std::exp(Scalar(-2) * b)) - std::log(Scalar(2));
-}
-}  // namespace detail
 
 /// sigma(s) = M sat(s / M), sat(v) = sign(v) min(|v|, 1): a linear saturation for (M, M); (35).
 template <typename Scalar = double>
@@ -61,7 +53,11 @@ class TanhSaturation {
   static constexpr Scalar derivative_bound() { return Scalar(1); }
   static constexpr bool strictly_increasing() { return true; }
 
-  Scalar operator()(Scalar s) const { return M_ * std::tanh(s / M_); }
+  Scalar operator()(Scalar s) const {
+    // Below 1e-8 M, tanh(s/M) = s/M to double precision; returning s keeps tiny (even denormal)
+    // arguments from underflowing to 0 in s / M.
+    return std::abs(s) < Scalar(1e-8) * M_ ? s : M_ * std::tanh(s / M_);
+  }
   Scalar derivative(Scalar s) const {
     const Scalar t = std::tanh(s / M_);
     return Scalar(1) - t * t;
