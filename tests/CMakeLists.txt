@@ -25,3 +25,4 @@ add_test(NAME install_and_consume
          COMMAND ${CMAKE_COMMAND} -DICTL_BUILD=${CMAKE_BINARY_DIR} -DICTL_SOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 ictl_test(test_saturation)
+ictl_test(test_stiffness_models)
