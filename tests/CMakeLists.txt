@@ -26,3 +26,5 @@ add_test(NAME install_and_consume
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 ictl_test(test_saturation)
 ictl_test(test_stiffness_models)
+ictl_test(test_saturating_stiffness)
+ictl_test(test_stiffness_scenarios)

@@ -1,0 +1,223 @@
+// The saturating stiffness law of [SS]: the bound |u_i| < T_i of Property 7 over random states
+// whenever (22) or (24) holds with u_M of (19); the design check's numbers; every rejection.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "ictl/controllers/saturating_stiffness.hpp"
+#include "ictl/models/rotradi.hpp"
+#include "ictl/models/scara.hpp"
+#include "ictl/scenarios/stiffness.hpp"
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Sat = ictl::LinearTanhSaturation<double>;
+using SatD = ictl::HardSaturation<double>;
+
+std::array<Sat, 3> sp(const Vec3& M, double ratio = 0.9) {
+  return {Sat(ratio * M(0), M(0)), Sat(ratio * M(1), M(1)), Sat(ratio * M(2), M(2))};
+}
+std::array<SatD, 3> sd(const Vec3& M) { return {SatD(M(0)), SatD(M(1)), SatD(M(2))}; }
+
+template <class Robot>
+using Law = ictl::SaturatingStiffnessController<Robot, Sat, SatD>;
+
+template <class Robot>
+typename Law<Robot>::Gains gains(ictl::StiffnessForm form, const Vec3& T,
+                                 ictl::DesignRule rule = ictl::DesignRule::sufficient) {
+  typename Law<Robot>::Gains g;
+  g.form = form;
+  g.K_P = Vec3(1550, 1550, 1250);
+  g.K_D = Vec3(100, 100, 370);
+  g.T = T;
+  g.rule = rule;
+  return g;
+}
+
+// Random designs that meet the sufficient condition, random states far beyond any workspace and
+// speed, random set points and contact forces in the box of Property 2: |u_i| < T_i always.
+template <class Robot>
+void check_bound(const Robot& robot, const Vec3& T, ictl::StiffnessForm form, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
+  const Vec3 headroom = (T - robot.gravity_bound()).cwiseQuotient(robot.jacobian_bound());
+  const double u_M = headroom.minCoeff();
+  double worst = 0;
+  constexpr int kDesigns = 50, kStates = 2000;  // 10^5 states per robot and form
+  for (int d = 0; d < kDesigns; ++d) {
+    // Bounds with sqrt(sum (M_P + M_D)^2) (or sqrt(sum M_P^2)) up to 0.999 u_M.
+    Vec3 MP(unit(gen) + 0.05, unit(gen) + 0.05, unit(gen) + 0.05),
+        MD(unit(gen), unit(gen), unit(gen));
+    MD = MD.cwiseMax(0.01);
+    const double demand = form == ictl::StiffnessForm::sp_sd ? (MP + MD).norm() : MP.norm();
+    const double scale = (0.5 + 0.499 * unit(gen)) * u_M / demand;
+    MP *= scale;
+    MD *= scale;
+    auto g = gains<Robot>(form, T);
+    g.K_P = Vec3(1, 1, 1) * std::pow(10.0, 1 + 4 * unit(gen));
+    g.K_D = Vec3(1, 1, 1) * std::pow(10.0, 4 * unit(gen));
+    const Law<Robot> law(robot, g, sp(MP, 0.1 + 0.89 * unit(gen)), sd(MD));
+    ASSERT_TRUE(law.design().sufficient());
+    for (int k = 0; k < kStates; ++k) {
+      typename Law<Robot>::MeasurementType m;
+      m.q = Vec3(sym(gen), sym(gen), sym(gen)) * 10;
+      m.qd = Vec3(sym(gen), sym(gen), sym(gen)) * std::pow(10.0, 3 * unit(gen));
+      m.x = robot.position(robot.trig(m.q));
+      m.fe = Vec3(sym(gen), sym(gen), sym(gen)) * 1000;  // the law does not use f_e: no effect
+      typename Law<Robot>::Reference ref;
+      ref.x = m.x + Vec3(sym(gen), sym(gen), sym(gen)) * std::pow(10.0, -3 + 4 * unit(gen));
+      const Vec3 u = law.evaluate(m, ref, {}).u;
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_LT(std::abs(u(i)), T(i)) << "design " << d << " state " << k << " joint " << i + 1;
+        worst = std::max(worst, std::abs(u(i)) / T(i));
+      }
+    }
+  }
+  std::printf("largest |u_i| / T_i over 10^5 random states: %.4f\n", worst);
+}
+
+TEST(SaturatingStiffness, CommandStaysBelowTheLimitsWhenTheSufficientConditionHolds) {
+  check_bound(ictl::Rotradi<>(), Vec3(50, 150, 15), ictl::StiffnessForm::sp_sd, 1);
+  check_bound(ictl::Rotradi<>(), Vec3(50, 150, 15), ictl::StiffnessForm::spd, 2);
+  check_bound(ictl::Scara<>(), Vec3(150, 15, 130), ictl::StiffnessForm::sp_sd, 3);
+  check_bound(ictl::Scara<>(), Vec3(150, 15, 130), ictl::StiffnessForm::spd, 4);
+}
+
+TEST(SaturatingStiffness, TheTwoFormsAreTheirEquations) {
+  const ictl::Rotradi<> r;
+  const Vec3 MP(25, 20, 63.5), MD(3, 3, 32);
+  const auto T = Vec3(50, 150, 15);
+  const Law<ictl::Rotradi<>> spsd(
+      r, gains<ictl::Rotradi<>>(ictl::StiffnessForm::sp_sd, T, ictl::DesignRule::remark2), sp(MP),
+      sd(MD));
+  const Law<ictl::Rotradi<>> spd(
+      r, gains<ictl::Rotradi<>>(ictl::StiffnessForm::spd, T, ictl::DesignRule::remark2), sp(MP),
+      sd(MD));
+  const auto sP = sp(MP);
+  const auto sD = sd(MD);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 1000; ++k) {
+    Law<ictl::Rotradi<>>::MeasurementType m;
+    m.q = 3 * Vec3(u(gen), u(gen), u(gen));
+    m.qd = 2 * Vec3(u(gen), u(gen), u(gen));
+    const auto t = r.trig(m.q);
+    m.x = r.position(t);
+    Law<ictl::Rotradi<>>::Reference ref;
+    ref.x = m.x + 0.05 * Vec3(u(gen), u(gen), u(gen));
+    const Vec3 xbar = m.x - ref.x, xd = r.jacobian(t) * m.qd;
+    Vec3 ux20, ux23;
+    for (int j = 0; j < 3; ++j) {
+      const double kp = spsd.gains().K_P(j), kd = spsd.gains().K_D(j);
+      ux20(j) = -sD[j](kd * xd(j)) - sP[j](kp * xbar(j));  // (20)
+      ux23(j) =
+          -(sP[j](kp * xbar(j) + kd * xd(j)) - sP[j](kp * xbar(j))) - sP[j](kp * xbar(j));  // (23)
+    }
+    const Vec3 g = r.gravity(t);
+    EXPECT_LT((spsd.evaluate(m, ref, {}).u - (r.jacobian(t).transpose() * ux20 + g)).norm(), 1e-12);
+    EXPECT_LT((spd.evaluate(m, ref, {}).u - (r.jacobian(t).transpose() * ux23 + g)).norm(), 1e-12);
+  }
+}
+
+TEST(SaturatingStiffness, DesignCheckGivesThePapersNumbers) {
+  // ROTRADI, Tests 1-2: (T_i - B_gi)/B_Ji = (53.53, 102.51, 28.64), demand 102.1.
+  const auto s2 = ictl::scenarios::stiffness_t2_rotradi();
+  const ictl::Rotradi<> r;
+  const auto d = ictl::saturation_design<double, 3, 3>(s2.T, r.gravity_bound(), r.jacobian_bound(),
+                                                       s2.M_P, s2.M_D, ictl::StiffnessForm::sp_sd);
+  EXPECT_NEAR(d.headroom(0), 53.53, 5e-3);
+  EXPECT_NEAR(d.headroom(1), 102.51, 5e-3);
+  EXPECT_NEAR(d.headroom(2), 28.64, 5e-3);
+  EXPECT_NEAR(d.demand, 102.1, 0.05);
+  EXPECT_FALSE(d.sufficient());
+  EXPECT_TRUE(d.remark2());
+  // Test 3b: T2 = 125 N m gives 74.73; the new bounds give 74.49.
+  const auto s3 = ictl::scenarios::stiffness_t3b_rotradi();
+  const auto d3 = ictl::saturation_design<double, 3, 3>(s3.T, r.gravity_bound(), r.jacobian_bound(),
+                                                        s3.M_P, s3.M_D, ictl::StiffnessForm::sp_sd);
+  EXPECT_NEAR(d3.headroom(1), 74.73, 5e-3);
+  EXPECT_NEAR(d3.demand, 74.49, 5e-3);
+  EXPECT_TRUE(d3.remark2());
+  EXPECT_FALSE(d3.sufficient());
+  // SCARA: 166.7, 33.3, 118.6 against the same 102.1.
+  const ictl::Scara<> sc;
+  const auto s4 = ictl::scenarios::stiffness_t1_scara();
+  const auto d4 = ictl::saturation_design<double, 3, 3>(
+      s4.T, sc.gravity_bound(), sc.jacobian_bound(), s4.M_P, s4.M_D, ictl::StiffnessForm::sp_sd);
+  EXPECT_NEAR(d4.headroom(0), 166.67, 5e-3);
+  EXPECT_NEAR(d4.headroom(1), 33.33, 5e-3);
+  EXPECT_NEAR(d4.headroom(2), 118.62, 5e-3);
+  EXPECT_NE(d.report().find("102.51"), std::string::npos) << d.report();
+  EXPECT_NE(d3.report().find("74.732"), std::string::npos) << d3.report();
+}
+
+std::string rejection(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(SaturatingStiffness, PaperGainsNeedTheExplicitRemark2OptIn) {
+  const ictl::Rotradi<> r;
+  const Vec3 MP(25, 20, 63.5), MD(3, 3, 32);
+  const std::string msg = rejection([&] {
+    Law<ictl::Rotradi<>>(r, gains<ictl::Rotradi<>>(ictl::StiffnessForm::sp_sd, Vec3(50, 150, 15)),
+                         sp(MP), sd(MD));
+  });
+  EXPECT_NE(msg.find("do not guarantee |u_i| < T_i"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("u_M = min = 28.636 (19): fails"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("102.51 (Remark 2): holds"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("DesignRule::remark2"), std::string::npos) << msg;
+  EXPECT_EQ(rejection([&] {
+              Law<ictl::Rotradi<>>(
+                  r,
+                  gains<ictl::Rotradi<>>(ictl::StiffnessForm::sp_sd, Vec3(50, 150, 15),
+                                         ictl::DesignRule::remark2),
+                  sp(MP), sd(MD));
+            }),
+            "accepted");
+  // Beyond even the Remark 2 reading: rejected in both modes.
+  const std::string msg2 = rejection([&] {
+    Law<ictl::Rotradi<>>(r,
+                         gains<ictl::Rotradi<>>(ictl::StiffnessForm::sp_sd, Vec3(50, 150, 15),
+                                                ictl::DesignRule::remark2),
+                         sp(Vec3(60, 60, 63.5)), sd(MD));
+  });
+  EXPECT_NE(msg2.find("fail even the Remark 2 reading"), std::string::npos) << msg2;
+}
+
+TEST(SaturatingStiffness, InvalidGainsAndLimitsAreRejected) {
+  const ictl::Rotradi<> r;
+  const Vec3 MP(5, 5, 5), MD(1, 1, 1);
+  auto make = [&](auto edit) {
+    return rejection([&] {
+      auto g = gains<ictl::Rotradi<>>(ictl::StiffnessForm::sp_sd, Vec3(50, 150, 15));
+      edit(g);
+      Law<ictl::Rotradi<>>(r, g, sp(MP), sd(MD));
+    });
+  };
+  EXPECT_NE(make([](auto& g) {
+              g.K_P(1) = 0;
+            }).find("K_P must be a positive definite diagonal matrix, but K_P(2,2) = 0"),
+            std::string::npos);
+  EXPECT_NE(make([](auto& g) { g.K_D(2) = -3; }).find("K_D must be a positive definite"),
+            std::string::npos);
+  EXPECT_NE(make([](auto& g) { g.K_D(0) = NAN; }).find("must be finite"), std::string::npos);
+  EXPECT_NE(make([](auto& g) { g.T(0) = 0; }).find("T must be a positive definite"),
+            std::string::npos);
+  EXPECT_NE(make([](auto& g) {
+              g.T(1) = 50;
+            }).find("T_2 = 50 must exceed the gravity bound B_g2 = 57.74"),
+            std::string::npos);
+  EXPECT_EQ(make([](auto&) {}), "accepted");
+}
+
+}  // namespace
