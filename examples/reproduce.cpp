@@ -2,7 +2,8 @@
 // short summary of each run. No control math lives here: it picks a scenario, runs it, logs it.
 //
 //   ictl_reproduce [--out DIR] [--step H] [--duration T] [--clip | --no-clip] [--no-friction]
-//                  [--ring-phase RAD] [--potential pd|tanh] [--suffix S] [all | SCENARIO...]
+//                  [--no-coulomb] [--ring-phase RAD] [--potential pd|tanh] [--suffix S]
+//                  [all | SCENARIO...]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,7 @@ struct Options {
   std::optional<double> duration;
   std::optional<bool> clip;
   bool no_friction = false;
+  bool no_coulomb = false;
   std::optional<double> ring_phase;
   std::optional<std::string> potential;
 };
@@ -35,7 +37,8 @@ struct Options {
 [[noreturn]] void usage(const char* msg) {
   std::cerr << "ictl_reproduce: " << msg << "\n"
             << "usage: ictl_reproduce [--out DIR] [--step H] [--duration T] [--clip|--no-clip]\n"
-            << "                      [--no-friction] [--ring-phase RAD] [--potential pd|tanh]\n"
+            << "                      [--no-friction] [--no-coulomb] [--ring-phase RAD] "
+               "[--potential pd|tanh]\n"
             << "                      [--suffix S] [all | SCENARIO...]\n";
   std::exit(2);
 }
@@ -61,6 +64,9 @@ void apply(const Options& o, ictl::scenarios::ImpedanceScenario& s) {
   }
   if (o.no_friction) {
     s.friction = false;
+  }
+  if (o.no_coulomb) {
+    s.coulomb_friction = false;
   }
   if (o.ring_phase && s.path == ictl::scenarios::ImpedanceScenario::Path::ring) {
     s.phase = *o.ring_phase;
@@ -145,6 +151,7 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
 void apply(const Options& o, ictl::scenarios::StiffnessScenario& s) {
   if (o.step) s.step = *o.step;
   if (o.duration) s.duration = *o.duration;
+  if (o.no_coulomb) s.coulomb_friction = false;
 }
 
 // |det J| of ROTRADI over the q2-q3 plane at q1 = -5 deg, for [SS] Fig. 11.
@@ -265,6 +272,8 @@ int main(int argc, char** argv) {
       o.clip = false;
     } else if (a == "--no-friction") {
       o.no_friction = true;
+    } else if (a == "--no-coulomb") {
+      o.no_coulomb = true;
     } else if (a == "--ring-phase") {
       o.ring_phase = number(a, value());
     } else if (a == "--potential") {

@@ -57,6 +57,25 @@ TEST_F(OutputContract, EveryImpedanceScenarioWritesItsCsv) {
   }
 }
 
+TEST_F(OutputContract, EveryStiffnessScenarioWritesItsCsvWithV) {
+  ASSERT_EQ(status_, 0);
+  for (const char* name :
+       {"stiffness_t1_rotradi", "stiffness_t1_scara", "stiffness_t2_rotradi", "stiffness_t2_scara",
+        "stiffness_t3a_rotradi", "stiffness_t3b_rotradi"}) {
+    std::ifstream in(dir_ / (std::string(name) + ".csv"));
+    std::string line;
+    ASSERT_TRUE(std::getline(in, line)) << name;
+    const auto header = split(line);
+    for (const char* col : {"t", "q1", "q3", "dq3", "u3", "tau3", "x3", "xd3", "fe3", "V"}) {
+      EXPECT_NE(std::find(header.begin(), header.end(), col), header.end())
+          << name << ": missing " << col;
+    }
+    int rows = 0;
+    while (std::getline(in, line)) ++rows;
+    EXPECT_EQ(rows, 51) << name;
+  }
+}
+
 TEST_F(OutputContract, ColumnsRowsAndPrecision) {
   ASSERT_EQ(status_, 0);
   std::ifstream in(dir_ / "impedance_t2_ring.csv");

@@ -55,6 +55,7 @@ struct ImpedanceScenario {
   bool clip_torque = false;  ///< apply T = (150, 15) N m to the command
   Vec2 torque_limit = Vec2(150.0, 15.0);  ///< T1, T2 of [AI] Section 5
   bool friction = true;                   ///< Section 5 friction in the plant
+  bool coulomb_friction = true;           ///< its Coulomb part (the viscous part stays when false)
 };
 
 /// [AI] Test 1: unconstrained tracking of the Lissajous curve (39).
@@ -128,8 +129,12 @@ inline ImpedanceScenario::Arm::JointVector initial_joints(const ImpedanceScenari
 template <class Observer>
 void run(const ImpedanceScenario& s, Observer&& observer) {
   using Arm = ImpedanceScenario::Arm;
-  const Arm plant(Arm::table1_kinematics(), Arm::table1_dynamics(),
-                  s.friction ? Arm::section5_friction() : Arm::Friction());
+  Arm::Friction friction = s.friction ? Arm::section5_friction() : Arm::Friction();
+  if (!s.coulomb_friction) {
+    friction =
+        Arm::Friction(friction.viscous(), Arm::JointVector::Zero(), Arm::JointVector::Zero());
+  }
+  const Arm plant(Arm::table1_kinematics(), Arm::table1_dynamics(), friction);
   const auto q0 = initial_joints(s);
   SimulationSettings settings;
   settings.step = s.step;

@@ -48,6 +48,7 @@ struct StiffnessScenario {
 
   double duration = 5.0;
   double step = 1e-4;
+  bool coulomb_friction = true;  ///< the SCARA's Coulomb levels in the plant (ROTRADI has none)
 
   bool tracking() const { return !waypoints.empty(); }
 };
@@ -211,7 +212,11 @@ void run(const StiffnessScenario& s, Observer&& observer) {
     if (s.robot == StiffnessScenario::Robot::rotradi) {
       go(Rotradi<double>(), trajectory);
     } else {
-      go(Scara<double>(), trajectory);
+      Scara<double>::Parameters theta = Scara<double>::paper_parameters();
+      if (!s.coulomb_friction) {
+        theta(5) = theta(7) = theta(9) = 0.0;  // theta_6, theta_8, theta_10
+      }
+      go(Scara<double>(theta), trajectory);
     }
   };
   if (s.tracking()) {
