@@ -187,14 +187,8 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   ictl::scenarios::run(s, [&](const auto& loop, const auto& sig) {
     const auto& ctrl = loop.controller();
     const auto& env = loop.environment();
-    const Eigen::Vector3d q = sig.measurement.q, qd = sig.measurement.qd;
-    const auto trig = loop.plant().trig(q);
+    const double V = ctrl.lyapunov(sig.measurement, sig.reference, sig.output, env);  // (29)
     const Eigen::Vector3d xbar_star = ctrl.equilibrium(env, sig.reference.x);
-    const double V0 =
-        ctrl.proportional_potential(xbar_star) + env.potential(sig.reference.x + xbar_star);
-    const double V = 0.5 * qd.dot(loop.plant().inertia(trig) * qd) +
-                     ctrl.proportional_potential(sig.output.xbar) +
-                     env.potential(sig.measurement.x) - V0;  // (29)
     auto& row = csv.begin_row();
     loop.record(sig, row);
     row.add("V", V);
@@ -216,9 +210,7 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
     faults += sig.output.status != ictl::ControlStatus::ok;
     xbar_end = sig.output.xbar;
     fe_end = sig.measurement.fe;
-    Eigen::Vector3d sP;
-    for (int j = 0; j < 3; ++j) sP(j) = ctrl.s_P()[j](ctrl.gains().K_P(j) * sig.output.xbar(j));
-    residual = sig.measurement.fe + sP;  // (26): f_e = -s_P(K_P xbar) at rest
+    residual = sig.measurement.fe + ctrl.proportional_action(sig.output.xbar);  // (26) at rest
   });
   csv.close();
 

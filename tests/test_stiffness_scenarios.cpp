@@ -23,14 +23,14 @@ struct Sample {
   bool ok;
 };
 
-// The law, or the law with the sign of its damping term flipped: -s_D(K_D (-xd)) = +s_D(K_D xd).
-template <class Base, bool Flip>
-struct Variant : Base {
+// The law with the sign of its damping term flipped: -s_D(K_D (-xd)) = +s_D(K_D xd). The damping
+// uses only xd = J qd, so feeding it -qd flips exactly that term (g(q) and s_P do not see qd).
+template <class Base>
+struct FlippedDamping : Base {
   using Base::Base;
   typename Base::Output evaluate(const typename Base::MeasurementType& m,
                                  const typename Base::Reference& r,
                                  const typename Base::State& s) const noexcept {
-    if (!Flip) return Base::evaluate(m, r, s);
     typename Base::MeasurementType flipped = m;
     flipped.qd = -m.qd;
     return Base::evaluate(flipped, r, s);
@@ -42,50 +42,20 @@ std::vector<Sample> simulate(const StiffnessScenario& s) {
   std::vector<Sample> out;
   auto observe = [&](const auto& loop, const auto& sig) {
     const auto& ctrl = loop.controller();
-    const auto& env = loop.environment();
     const auto t = loop.plant().trig(sig.measurement.q);
+    const double V =
+        ctrl.lyapunov(sig.measurement, sig.reference, sig.output, loop.environment());  // (29)
+    const Vec3 sP = ctrl.proportional_action(sig.output.xbar);
     const Vec3 qd = sig.measurement.qd;
-    const Vec3 xs = ctrl.equilibrium(env, sig.reference.x);
-    const double V0 = ctrl.proportional_potential(xs) + env.potential(sig.reference.x + xs);
-    const double V = 0.5 * qd.dot(loop.plant().inertia(t) * qd) +
-                     ctrl.proportional_potential(sig.output.xbar) +
-                     env.potential(sig.measurement.x) - V0;  // (29)
-    Vec3 sP;
-    for (int j = 0; j < 3; ++j) sP(j) = ctrl.s_P()[j](ctrl.gains().K_P(j) * sig.output.xbar(j));
     out.push_back({sig.t, sig.measurement.q, qd, sig.output.u, sig.tau, sig.measurement.x,
                    sig.reference.x, sig.output.xbar, sig.measurement.fe, sP, V,
                    loop.plant().jacobian(t).determinant(),
                    sig.output.status == ictl::ControlStatus::ok});
   };
-  if (!Flip) {
-    ictl::scenarios::run(s, observe);
+  if (Flip) {
+    ictl::scenarios::run<FlippedDamping>(s, observe);
   } else {
-    // Same closed loop as scenarios::run, with the flipped law (ROTRADI, Test 1 only).
-    using Robot = ictl::Rotradi<double>;
-    using Sat = ictl::LinearTanhSaturation<double>;
-    using SatD = ictl::HardSaturation<double>;
-    using Law = Variant<ictl::SaturatingStiffnessController<Robot, Sat, SatD>, true>;
-    typename Law::Gains g;
-    g.K_P = s.K_P;
-    g.K_D = s.K_D;
-    g.T = s.T;
-    g.rule = s.rule;
-    const std::array<Sat, 3> sP = {Sat(0.9 * s.M_P(0), s.M_P(0)), Sat(0.9 * s.M_P(1), s.M_P(1)),
-                                   Sat(0.9 * s.M_P(2), s.M_P(2))};
-    const std::array<SatD, 3> sD = {SatD(s.M_D(0)), SatD(s.M_D(1)), SatD(s.M_D(2))};
-    using Loop =
-        ictl::ClosedLoop<Robot, Law, ictl::PlaneSurface<double, 3>, ictl::SetPoint<double, 3>>;
-    Loop::Options opt;
-    opt.torque_limit = s.T;
-    const Robot robot;
-    const Loop loop(robot, Law(robot, g, sP, sD),
-                    ictl::PlaneSurface<double, 3>(s.plane_point, s.plane_normal, s.k_e),
-                    ictl::SetPoint<double, 3>(s.desired), opt);
-    ictl::SimulationSettings set;
-    set.step = s.step;
-    set.duration = s.duration;
-    ictl::simulate(loop, loop.initial_state(s.q0, Vec3::Zero()), set,
-                   [&](double t, const Loop::State& X) { observe(loop, loop.signals(t, X)); });
+    ictl::scenarios::run(s, observe);
   }
   return out;
 }

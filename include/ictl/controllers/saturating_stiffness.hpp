@@ -217,6 +217,28 @@ class SaturatingStiffnessController {
     return xbar;
   }
 
+  /// V of (29) against the contact model actually used: 1/2 qd^T M qd (= 1/2 xd^T M_x xd) plus the
+  /// proportional potential plus the contact potential, minus V_0, the value of the last two at the
+  /// equilibrium (26)-(27) for the current x_d (the garbled V_0 of the paper, rebuilt).
+  template <class Environment>
+  Scalar lyapunov(const MeasurementType& m, const Reference& ref, const Output& out,
+                  const Environment& env) const {
+    const TaskVector xbar_star = equilibrium(env, ref.x);
+    const Scalar V0 = proportional_potential(xbar_star) + env.potential(ref.x + xbar_star);
+    const Matrix<Scalar, N, N> Mq = model_.inertia(Model::trig(m.q));
+    return Scalar(0.5) * m.qd.dot(Mq * m.qd) + proportional_potential(out.xbar) +
+           env.potential(m.x) - V0;
+  }
+
+  /// s_P(K_P xbar): the proportional action, which (26) balances against f_e at rest.
+  TaskVector proportional_action(const TaskVector& xbar) const {
+    TaskVector a;
+    for (int j = 0; j < M; ++j) {
+      a(j) = s_P_[j](gains_.K_P(j) * xbar(j));
+    }
+    return a;
+  }
+
   template <class Row>
   void record(const Output& out, const State& /*s*/, Row& row) const {
     row.add("xbar", out.xbar);

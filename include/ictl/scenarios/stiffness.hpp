@@ -176,9 +176,13 @@ inline StiffnessScenario stiffness_t3b_rotradi() {
   return s;
 }
 
+template <class Controller>
+using SameController = Controller;
+
 /// Builds the closed loop of scenario s (actuator saturation (2) in the plant) and simulates it,
-/// calling observer(loop, signals) every 1 ms.
-template <class Observer>
+/// calling observer(loop, signals) every 1 ms. `Variant` wraps the controller type (tests use it to
+/// run a deliberately broken law through the same loop).
+template <template <class> class Variant = SameController, class Observer>
 void run(const StiffnessScenario& s, Observer&& observer) {
   using Sat = LinearTanhSaturation<double>;
   using SatD = HardSaturation<double>;
@@ -193,7 +197,7 @@ void run(const StiffnessScenario& s, Observer&& observer) {
 
   auto go = [&](const auto& robot, const auto& trajectory) {
     using Robot = std::decay_t<decltype(robot)>;
-    using Controller = SaturatingStiffnessController<Robot, Sat, SatD>;
+    using Controller = Variant<SaturatingStiffnessController<Robot, Sat, SatD>>;
     using Loop =
         ClosedLoop<Robot, Controller, PlaneSurface<double, 3>, std::decay_t<decltype(trajectory)>>;
     typename Controller::Gains g;
