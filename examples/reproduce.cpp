@@ -2,7 +2,8 @@
 // short summary of each run. No control math lives here: it picks a scenario, runs it, logs it.
 //
 //   ictl_reproduce [--out DIR] [--step H] [--duration T] [--clip | --no-clip] [--no-friction]
-//                  [--no-coulomb] [--ring-phase RAD] [--potential pd|tanh] [--suffix S]
+//                  [--no-coulomb] [--ring-phase RAD] [--potential pd|tanh] [--form sp-sd|spd]
+//                  [--suffix S]
 //                  [all | SCENARIO...]
 #include <algorithm>
 #include <cmath>
@@ -30,6 +31,7 @@ struct Options {
   std::optional<bool> clip;
   bool no_friction = false;
   bool no_coulomb = false;
+  std::optional<ictl::StiffnessForm> form;
   std::optional<double> ring_phase;
   std::optional<std::string> potential;
 };
@@ -152,6 +154,7 @@ void apply(const Options& o, ictl::scenarios::StiffnessScenario& s) {
   if (o.step) s.step = *o.step;
   if (o.duration) s.duration = *o.duration;
   if (o.no_coulomb) s.coulomb_friction = false;
+  if (o.form) s.form = *o.form;
 }
 
 // |det J| of ROTRADI over the q2-q3 plane at q1 = -5 deg, for [SS] Fig. 11.
@@ -266,6 +269,12 @@ int main(int argc, char** argv) {
       o.no_friction = true;
     } else if (a == "--no-coulomb") {
       o.no_coulomb = true;
+    } else if (a == "--form") {
+      const std::string f = value();
+      if (f != "sp-sd" && f != "spd") {
+        usage("--form is sp-sd or spd");
+      }
+      o.form = f == "spd" ? ictl::StiffnessForm::spd : ictl::StiffnessForm::sp_sd;
     } else if (a == "--ring-phase") {
       o.ring_phase = number(a, value());
     } else if (a == "--potential") {

@@ -6,16 +6,23 @@
 #include "ictl/core/types.hpp"
 
 #include "ictl/models/friction.hpp"
+#include "ictl/models/rotradi.hpp"
+#include "ictl/models/scara.hpp"
 #include "ictl/models/two_link_arm.hpp"
+
+#include "ictl/saturation/functions.hpp"
 
 #include "ictl/controllers/adaptive_impedance.hpp"
 #include "ictl/controllers/fixed_period.hpp"
 #include "ictl/controllers/potentials.hpp"
+#include "ictl/controllers/saturating_stiffness.hpp"
 
 #include "ictl/environment/free_space.hpp"
+#include "ictl/environment/plane.hpp"
 #include "ictl/environment/ring.hpp"
 
 #include "ictl/trajectories/planar.hpp"
+#include "ictl/trajectories/waypoints.hpp"
 
 #include "ictl/sim/closed_loop.hpp"
 #include "ictl/sim/forward_dynamics.hpp"
@@ -25,3 +32,4 @@
 #include "ictl/io/csv.hpp"
 
 #include "ictl/scenarios/impedance.hpp"
+#include "ictl/scenarios/stiffness.hpp"
