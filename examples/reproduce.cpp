@@ -151,10 +151,18 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
 }
 
 void apply(const Options& o, ictl::scenarios::StiffnessScenario& s) {
-  if (o.step) s.step = *o.step;
-  if (o.duration) s.duration = *o.duration;
-  if (o.no_coulomb) s.coulomb_friction = false;
-  if (o.form) s.form = *o.form;
+  if (o.step) {
+    s.step = *o.step;
+  }
+  if (o.duration) {
+    s.duration = *o.duration;
+  }
+  if (o.no_coulomb) {
+    s.coulomb_friction = false;
+  }
+  if (o.form) {
+    s.form = *o.form;
+  }
 }
 
 // |det J| of ROTRADI over the q2-q3 plane at q1 = -5 deg, for [SS] Fig. 11.
@@ -202,12 +210,16 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
     csv.end_row();
 
     ++rows;
-    if (design.empty()) design = ctrl.design().report();
+    if (design.empty()) {
+      design = ctrl.design().report();
+    }
     for (int i = 0; i < 3; ++i) {
       peak(i) = std::max(peak(i), std::abs(sig.output.u(i)));
       margin = std::min(margin, s.T(i) - std::abs(sig.output.u(i)));
     }
-    if (!std::isnan(V_prev) && !s.tracking()) V_rise = std::max(V_rise, V - V_prev);
+    if (!std::isnan(V_prev) && !s.tracking()) {
+      V_rise = std::max(V_rise, V - V_prev);
+    }
     V_prev = V;
     fe_max = std::max(fe_max, sig.measurement.fe.norm());
     faults += sig.output.status != ictl::ControlStatus::ok;
@@ -229,8 +241,12 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
       "  final x - x_d = (%.4g, %.4g, %.4g) m, f_e = (%.4g, %.4g, %.4g) N (max |f_e| %.4g N)\n",
       xbar_end(0), xbar_end(1), xbar_end(2), fe_end(0), fe_end(1), fe_end(2), fe_max);
   std::printf("  final |f_e + s_P(K_P xbar)| = %.3g N (equilibrium (26))\n", residual.norm());
-  if (!s.tracking()) std::printf("  largest increase of V between samples: %.3g\n", V_rise);
-  if (faults) std::printf("  controller faults: %zu samples\n", faults);
+  if (!s.tracking()) {
+    std::printf("  largest increase of V between samples: %.3g\n", V_rise);
+  }
+  if (faults) {
+    std::printf("  controller faults: %zu samples\n", faults);
+  }
   std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
   if (s.name == "stiffness_t3a_rotradi") {
     const std::string map =

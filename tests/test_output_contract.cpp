@@ -71,7 +71,9 @@ TEST_F(OutputContract, EveryStiffnessScenarioWritesItsCsvWithV) {
           << name << ": missing " << col;
     }
     int rows = 0;
-    while (std::getline(in, line)) ++rows;
+    while (std::getline(in, line)) {
+      ++rows;
+    }
     EXPECT_EQ(rows, 51) << name;
   }
 }

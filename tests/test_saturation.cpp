@@ -20,10 +20,14 @@ using ictl::TanhSaturation;
 // Arguments: a dense grid, random points over many scales, and extremes.
 std::vector<double> arguments(double scale) {
   std::vector<double> s;
-  for (double v = -20 * scale; v <= 20 * scale; v += scale / 500) s.push_back(v);
+  for (double v = -20 * scale; v <= 20 * scale; v += scale / 500) {
+    s.push_back(v);
+  }
   std::mt19937 gen(5);
   std::uniform_real_distribution<double> expo(-300, 300), unit(-1, 1);
-  for (int k = 0; k < 20000; ++k) s.push_back(unit(gen) * std::pow(10.0, expo(gen)));
+  for (int k = 0; k < 20000; ++k) {
+    s.push_back(unit(gen) * std::pow(10.0, expo(gen)));
+  }
   const double tiny = std::numeric_limits<double>::denorm_min();
   for (double v : {1e300, -1e300, 1e-300, -1e-300, tiny, -tiny, std::numeric_limits<double>::max(),
                    -std::numeric_limits<double>::max(), 0.0}) {
@@ -61,7 +65,9 @@ void check_generalized_saturation(const Sat& sigma, const std::string& name) {
   // rounded to 1 yet, |s| <= L + 15 (M - L)).
   for (std::size_t k = 1; k < args.size(); ++k) {
     const double a = args[k - 1], b = args[k];
-    if (!(a < b)) continue;  // grid part only: the random part is unordered
+    if (!(a < b)) {
+      continue;  // grid part only: the random part is unordered
+    }
     ASSERT_LE(sigma(a), sigma(b)) << a << " " << b;
     if (Sat::strictly_increasing() && std::abs(a) <= L + 15 * (M - L) &&
         std::abs(b) <= L + 15 * (M - L)) {
@@ -70,8 +76,10 @@ void check_generalized_saturation(const Sat& sigma, const std::string& name) {
   }
   // D+sigma is the upper-right derivative: matches a forward difference.
   for (double s = -10 * M; s <= 10 * M; s += M / 97) {
-    const double h = 1e-7 * (L < M ? M - L : M);      // the tails bend on the scale M - L
-    if (std::abs(std::abs(s) - L) < 2 * h) continue;  // a kink of the hard saturation
+    const double h = 1e-7 * (L < M ? M - L : M);  // the tails bend on the scale M - L
+    if (std::abs(std::abs(s) - L) < 2 * h) {
+      continue;  // a kink of the hard saturation
+    }
     EXPECT_NEAR(sigma.derivative(s), (sigma(s + h) - sigma(s)) / h, 1e-5) << "s = " << s;
   }
   // Integral bounds, for several k, and the integral itself against quadrature.
@@ -89,7 +97,9 @@ void check_generalized_saturation(const Sat& sigma, const std::string& name) {
   for (double s : {-7.3 * M, -0.4 * M, 0.2 * M, 0.95 * M, 3.1 * M}) {
     const int n = 20000;
     double q = 0;
-    for (int i = 0; i < n; ++i) q += sigma((i + 0.5) * s / n) * s / n;  // midpoint rule
+    for (int i = 0; i < n; ++i) {
+      q += sigma((i + 0.5) * s / n) * s / n;  // midpoint rule
+    }
     EXPECT_NEAR(sigma.integral(s), q, 1e-6 * M * M) << "s = " << s;
   }
   EXPECT_TRUE(std::isfinite(sigma.integral(1e300)));
@@ -107,8 +117,9 @@ void check_inverse(const Sat& sigma) {
 }
 
 TEST(Saturation, HardSaturationIsAGeneralizedAndLinearSaturation) {
-  for (double M : {1e-3, 1.0, 3.0, 63.5})
+  for (double M : {1e-3, 1.0, 3.0, 63.5}) {
     check_generalized_saturation(HardSaturation<>(M), "sat, M = " + std::to_string(M));
+  }
   EXPECT_EQ(HardSaturation<>(3).linear_bound(), 3.0);
   EXPECT_EQ(HardSaturation<>(3)(-1e300), -3.0);
 }

@@ -84,7 +84,9 @@ TEST(Scara, DynamicsAsPrintedHaveTheChristoffelProperty) {
   for (int k = 0; k < 500; ++k) {
     const Vec3 q(u(gen), u(gen), u(gen) / 10), qd(u(gen), u(gen), u(gen));
     expect_christoffel(s, q, qd);
-    if (std::abs(std::sin(q(1))) > 0.1) expect_task_space_property4(s, q, qd);
+    if (std::abs(std::sin(q(1))) > 0.1) {
+      expect_task_space_property4(s, q, qd);
+    }
     EXPECT_GT(s.inertia(s.trig(q)).llt().info() == Eigen::Success, 0);
   }
   EXPECT_NEAR(s.gravity(s.trig(Vec3::Zero()))(2), -9.81 * 1.16, 1e-12);
@@ -232,7 +234,9 @@ TEST(Rotradi, ChristoffelFormSatisfiesProperty4) {
   for (int k = 0; k < 500; ++k) {
     const Vec3 q(u(gen), u(gen), u(gen)), qd(u(gen), u(gen), u(gen));
     expect_christoffel(r, q, qd);
-    if (std::abs(r.jacobian(r.trig(q)).determinant()) > 1e-2) expect_task_space_property4(r, q, qd);
+    if (std::abs(r.jacobian(r.trig(q)).determinant()) > 1e-2) {
+      expect_task_space_property4(r, q, qd);
+    }
     EXPECT_EQ(r.inertia(r.trig(q)).llt().info(), Eigen::Success);
   }
 }

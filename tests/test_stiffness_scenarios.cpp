@@ -63,7 +63,9 @@ std::vector<Sample> simulate(const StiffnessScenario& s) {
 const std::vector<Sample>& trace(const StiffnessScenario& s) {
   static std::map<std::string, std::vector<Sample>> cache;
   auto it = cache.find(s.name);
-  if (it == cache.end()) it = cache.emplace(s.name, simulate(s)).first;
+  if (it == cache.end()) {
+    it = cache.emplace(s.name, simulate(s)).first;
+  }
   return it->second;
 }
 
@@ -137,8 +139,9 @@ TEST(StiffnessTest1, ScaraRestsWhereTheResidualTorqueIsInsideItsFrictionBand) {
               tau_res(2), end.qd.norm());
   EXPECT_LT(end.qd.norm(), 1e-3);
   const Vec3 levels(6.571, 1.008, 0.7);
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < 3; ++i) {
     EXPECT_LE(std::abs(tau_res(i)), levels(i) + 1e-6) << "joint " << i + 1;
+  }
 }
 
 // Along Test 1 (constant x_d) dV/dt = -xd^T s_d - qd^T F qd <= 0 (31). RK4 at 1e-4 s: measured
@@ -148,7 +151,9 @@ constexpr double kVIncrease = 1e-9;
 
 double largest_increase(const std::vector<Sample>& tr) {
   double m = 0;
-  for (std::size_t k = 1; k < tr.size(); ++k) m = std::max(m, tr[k].V - tr[k - 1].V);
+  for (std::size_t k = 1; k < tr.size(); ++k) {
+    m = std::max(m, tr[k].V - tr[k - 1].V);
+  }
   return m;
 }
 
@@ -180,7 +185,9 @@ TEST(StiffnessTest2, ErrorsAsThePaperDescribes) {
   const auto& tr = trace(s);
   double lateral = 0;
   for (const auto& k : tr) {
-    if (k.t >= 1.0) lateral = std::max(lateral, k.xbar.head<2>().cwiseAbs().maxCoeff());
+    if (k.t >= 1.0) {
+      lateral = std::max(lateral, k.xbar.head<2>().cwiseAbs().maxCoeff());
+    }
   }
   const double gap = s.plane_point(2) - s.waypoints.back()(2);  // z_e - z_d
   const double depth = tr.back().fe.norm() / s.k_e;
@@ -205,7 +212,9 @@ TEST(StiffnessTest3a, StaysFiniteAndBoundedThroughTheNearSingularStart) {
   for (const auto& k : tr) {
     ASSERT_TRUE(k.u.allFinite() && k.x.allFinite() && k.qd.allFinite()) << "t = " << k.t;
     det_min = std::min(det_min, std::abs(k.detJ));
-    if (k.t >= 1.0) lateral = std::max(lateral, k.xbar.head<2>().cwiseAbs().maxCoeff());
+    if (k.t >= 1.0) {
+      lateral = std::max(lateral, k.xbar.head<2>().cwiseAbs().maxCoeff());
+    }
   }
   std::printf("min |det J| = %.3g, max lateral error after 1 s = %.3g m\n", det_min, lateral);
   EXPECT_LT(lateral, 5e-3);

@@ -16,4 +16,23 @@ Scalar log_cosh(Scalar a) {
   return b - std::log(Scalar(2)) + std::log1p(std::exp(Scalar(-2) * b));
 }
 
+/// sin and cos of a, b and a + b; the sum by the angle-addition identities (two products instead of
+/// a third sin/cos pair).
+template <typename Scalar>
+struct AnglePair {
+  Scalar sa, ca, sb, cb, sab, cab;
+};
+
+template <typename Scalar>
+AnglePair<Scalar> angle_pair(Scalar a, Scalar b) {
+  AnglePair<Scalar> p{};
+  p.sa = std::sin(a);
+  p.ca = std::cos(a);
+  p.sb = std::sin(b);
+  p.cb = std::cos(b);
+  p.sab = p.sa * p.cb + p.ca * p.sb;
+  p.cab = p.ca * p.cb - p.sa * p.sb;
+  return p;
+}
+
 }  // namespace ictl::detail

@@ -16,6 +16,7 @@
 
 #include <cmath>
 
+#include "ictl/core/math.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/models/friction.hpp"
@@ -75,16 +76,8 @@ class Rotradi {
   const Friction& friction() const { return friction_; }
 
   static Trig trig(const JointVector& q) {
-    Trig t{};
-    t.s1 = std::sin(q(0));
-    t.c1 = std::cos(q(0));
-    t.s2 = std::sin(q(1));
-    t.c2 = std::cos(q(1));
-    t.s3 = std::sin(q(2));
-    t.c3 = std::cos(q(2));
-    t.s23 = t.s2 * t.c3 + t.c2 * t.s3;
-    t.c23 = t.c2 * t.c3 - t.s2 * t.s3;
-    return t;
+    const auto p = detail::angle_pair(q(1), q(2));
+    return Trig{std::sin(q(0)), std::cos(q(0)), p.sa, p.ca, p.sb, p.cb, p.sab, p.cab};
   }
 
   TaskVector position(const Trig& t) const {

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "ictl/core/math.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/models/friction.hpp"
@@ -76,15 +77,8 @@ class Scara {
   Scalar z0() const { return z0_; }
 
   static Trig trig(const JointVector& q) {
-    Trig t{};
-    t.s1 = std::sin(q(0));
-    t.c1 = std::cos(q(0));
-    t.s2 = std::sin(q(1));
-    t.c2 = std::cos(q(1));
-    t.s12 = t.s1 * t.c2 + t.c1 * t.s2;
-    t.c12 = t.c1 * t.c2 - t.s1 * t.s2;
-    t.q3 = q(2);
-    return t;
+    const auto p = detail::angle_pair(q(0), q(1));
+    return Trig{p.sa, p.ca, p.sb, p.cb, p.sab, p.cab, q(2)};
   }
 
   TaskVector position(const Trig& t) const {

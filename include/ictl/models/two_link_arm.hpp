@@ -11,6 +11,7 @@
 #include <cmath>
 #include <optional>
 
+#include "ictl/core/math.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/models/friction.hpp"
@@ -107,15 +108,8 @@ class TwoLinkArm {
   const Friction& friction() const { return friction_; }
 
   static Trig trig(const JointVector& q) {
-    Trig t{};
-    t.s1 = std::sin(q(0));
-    t.c1 = std::cos(q(0));
-    t.s2 = std::sin(q(1));
-    t.c2 = std::cos(q(1));
-    // Angle-sum identities: two products instead of a third sin/cos pair.
-    t.s12 = t.s1 * t.c2 + t.c1 * t.s2;
-    t.c12 = t.c1 * t.c2 - t.s1 * t.s2;
-    return t;
+    const auto p = detail::angle_pair(q(0), q(1));
+    return Trig{p.sa, p.ca, p.sb, p.cb, p.sab, p.cab};
   }
 
   // --- Kinematics, at any kinematic parameters -------------------------------------------------

@@ -69,7 +69,9 @@ class PiecewiseLinearPath {
 
   Scalar duration() const {
     Scalar T(0);
-    for (Scalar d : durations_) T += d;
+    for (Scalar d : durations_) {
+      T += d;
+    }
     return T;
   }
 
