@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Counts every heap allocation of the process; for the real-time safety tests and the benchmarks.
+add_library(ictl_allocation_counter STATIC support/allocation_counter.cpp)
+target_include_directories(ictl_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ictl_allocation_counter PUBLIC Eigen3::Eigen PRIVATE ictl_warnings)
+
 function(ictl_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ictl::ictl ictl_warnings GTest::gtest_main)
@@ -28,3 +33,6 @@ ictl_test(test_saturation)
 ictl_test(test_stiffness_models)
 ictl_test(test_saturating_stiffness)
 ictl_test(test_stiffness_scenarios)
+
+ictl_test(test_no_allocation)
+target_link_libraries(test_no_allocation PRIVATE ictl_allocation_counter)

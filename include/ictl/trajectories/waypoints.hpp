@@ -2,6 +2,7 @@
 // between waypoints, each covered at constant speed in a given time (Tests 2-3).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "ictl/core/types.hpp"
@@ -27,24 +28,30 @@ class SetPoint {
 
 /// Linear interpolation from `start` through each waypoint, segment k taking durations[k] seconds;
 /// the last waypoint is held afterwards. Velocity is piecewise constant; the acceleration reported
-/// is zero (the velocity steps at the waypoints are not differentiated).
-template <typename Scalar, int M>
+/// is zero (the velocity steps at the waypoints are not differentiated). Stores at most
+/// MaxWaypoints points inline, so copying or evaluating it never allocates.
+template <typename Scalar, int M, int MaxWaypoints = 8>
 class PiecewiseLinearPath {
  public:
   using TaskVector = Vector<Scalar, M>;
 
-  PiecewiseLinearPath(const TaskVector& start, std::vector<TaskVector> waypoints,
-                      std::vector<Scalar> durations)
-      : start_(start), points_(std::move(waypoints)), durations_(std::move(durations)) {
+  PiecewiseLinearPath(const TaskVector& start, const std::vector<TaskVector>& waypoints,
+                      const std::vector<Scalar>& durations)
+      : start_(start), count_(static_cast<int>(waypoints.size())) {
     constexpr const char* where = "ictl::PiecewiseLinearPath";
     detail::require_all_finite(where, "start", start);
-    if (points_.empty() || points_.size() != durations_.size()) {
+    if (waypoints.empty() || waypoints.size() != durations.size()) {
       detail::fail(where, ": needs one duration per waypoint and at least one waypoint, got ",
-                   points_.size(), " waypoints and ", durations_.size(), " durations");
+                   waypoints.size(), " waypoints and ", durations.size(), " durations");
     }
-    for (std::size_t k = 0; k < points_.size(); ++k) {
-      detail::require_all_finite(where, "waypoint", points_[k]);
-      detail::require_positive(where, "duration", durations_[k]);
+    if (count_ > MaxWaypoints) {
+      detail::fail(where, ": ", count_, " waypoints exceed the capacity MaxWaypoints = ", MaxWaypoints);
+    }
+    for (int k = 0; k < count_; ++k) {
+      detail::require_all_finite(where, "waypoint", waypoints[k]);
+      detail::require_positive(where, "duration", durations[k]);
+      points_[k] = waypoints[k];
+      durations_[k] = durations[k];
     }
   }
 
@@ -52,7 +59,7 @@ class PiecewiseLinearPath {
     TaskReference<Scalar, M> r;
     TaskVector from = start_;
     Scalar t0(0);
-    for (std::size_t k = 0; k < points_.size(); ++k) {
+    for (int k = 0; k < count_; ++k) {
       const Scalar T = durations_[k];
       if (t < t0 + T) {
         const Scalar s = t <= t0 ? Scalar(0) : (t - t0) / T;
@@ -63,22 +70,23 @@ class PiecewiseLinearPath {
       from = points_[k];
       t0 += T;
     }
-    r.x = points_.back();
+    r.x = points_[count_ - 1];
     return r;
   }
 
   Scalar duration() const {
     Scalar T(0);
-    for (Scalar d : durations_) {
-      T += d;
+    for (int k = 0; k < count_; ++k) {
+      T += durations_[k];
     }
     return T;
   }
 
  private:
   TaskVector start_;
-  std::vector<TaskVector> points_;
-  std::vector<Scalar> durations_;
+  int count_;
+  std::array<TaskVector, MaxWaypoints> points_{};
+  std::array<Scalar, MaxWaypoints> durations_{};
 };
 
 }  // namespace ictl
