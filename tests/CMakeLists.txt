@@ -36,3 +36,4 @@ ictl_test(test_stiffness_scenarios)
 
 ictl_test(test_no_allocation)
 target_link_libraries(test_no_allocation PRIVATE ictl_allocation_counter)
+ictl_test(test_fixed_period)

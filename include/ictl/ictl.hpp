@@ -27,6 +27,7 @@
 #include "ictl/sim/closed_loop.hpp"
 #include "ictl/sim/forward_dynamics.hpp"
 #include "ictl/sim/rk4.hpp"
+#include "ictl/sim/sampled.hpp"
 #include "ictl/sim/simulate.hpp"
 
 #include "ictl/io/csv.hpp"

@@ -124,10 +124,9 @@ inline ImpedanceScenario::Arm::JointVector initial_joints(const ImpedanceScenari
   return *q0;
 }
 
-/// Builds the closed loop of scenario s and simulates it, calling observer(loop, signals) at every
-/// logging instant (1 ms). Returns nothing; everything a caller wants goes through the observer.
-template <class Observer>
-void run(const ImpedanceScenario& s, Observer&& observer) {
+/// Builds the closed loop of scenario s and calls f(loop, X0) with it and its initial state.
+template <class F>
+void with_loop(const ImpedanceScenario& s, F&& f) {
   using Arm = ImpedanceScenario::Arm;
   Arm::Friction friction = s.friction ? Arm::section5_friction() : Arm::Friction();
   if (!s.coulomb_friction) {
@@ -136,9 +135,6 @@ void run(const ImpedanceScenario& s, Observer&& observer) {
   }
   const Arm plant(Arm::table1_kinematics(), Arm::table1_dynamics(), friction);
   const auto q0 = initial_joints(s);
-  SimulationSettings settings;
-  settings.step = s.step;
-  settings.duration = s.duration;
 
   auto go = [&](const auto& potential, const auto& environment, const auto& trajectory) {
     using Potential = std::decay_t<decltype(potential)>;
@@ -151,8 +147,7 @@ void run(const ImpedanceScenario& s, Observer&& observer) {
     }
     const Loop loop(plant, Controller(potential, s.gains, s.theta_d0, s.theta_k0), environment,
                     trajectory, options);
-    simulate(loop, loop.initial_state(q0, Arm::JointVector::Zero()), settings,
-             [&](double t, const typename Loop::State& X) { observer(loop, loop.signals(t, X)); });
+    f(loop, loop.initial_state(q0, Arm::JointVector::Zero()));
   };
   auto with_path = [&](const auto& potential) {
     if (s.path == ImpedanceScenario::Path::lissajous) {
@@ -168,6 +163,20 @@ void run(const ImpedanceScenario& s, Observer&& observer) {
   } else {
     with_path(TanhPotential<double, 2>(s.K_P));
   }
+}
+
+/// Simulates scenario s (RK4 at s.step for s.duration), calling observer(loop, signals) at every
+/// logging instant (1 ms).
+template <class Observer>
+void run(const ImpedanceScenario& s, Observer&& observer) {
+  SimulationSettings settings;
+  settings.step = s.step;
+  settings.duration = s.duration;
+  with_loop(s, [&](const auto& loop, const auto& X0) {
+    using State = std::decay_t<decltype(X0)>;
+    simulate(loop, X0, settings,
+             [&](double t, const State& X) { observer(loop, loop.signals(t, X)); });
+  });
 }
 
 }  // namespace ictl::scenarios

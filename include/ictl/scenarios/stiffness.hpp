@@ -179,11 +179,11 @@ inline StiffnessScenario stiffness_t3b_rotradi() {
 template <class Controller>
 using SameController = Controller;
 
-/// Builds the closed loop of scenario s (actuator saturation (2) in the plant) and simulates it,
-/// calling observer(loop, signals) every 1 ms. `Variant` wraps the controller type (tests use it to
+/// Builds the closed loop of scenario s (actuator saturation (2) in the plant) and calls
+/// f(loop, X0) with it and its initial state. `Variant` wraps the controller type (tests use it to
 /// run a deliberately broken law through the same loop).
-template <template <class> class Variant = SameController, class Observer>
-void run(const StiffnessScenario& s, Observer&& observer) {
+template <template <class> class Variant = SameController, class F>
+void with_loop(const StiffnessScenario& s, F&& f) {
   using Sat = LinearTanhSaturation<double>;
   using SatD = HardSaturation<double>;
   const std::array<Sat, 3> s_P = {Sat(s.L_ratio * s.M_P(0), s.M_P(0)),
@@ -191,9 +191,6 @@ void run(const StiffnessScenario& s, Observer&& observer) {
                                   Sat(s.L_ratio * s.M_P(2), s.M_P(2))};              // (34)
   const std::array<SatD, 3> s_D = {SatD(s.M_D(0)), SatD(s.M_D(1)), SatD(s.M_D(2))};  // (35)
   const PlaneSurface<double, 3> surface(s.plane_point, s.plane_normal, s.k_e);
-  SimulationSettings settings;
-  settings.step = s.step;
-  settings.duration = s.duration;
 
   auto go = [&](const auto& robot, const auto& trajectory) {
     using Robot = std::decay_t<decltype(robot)>;
@@ -209,8 +206,7 @@ void run(const StiffnessScenario& s, Observer&& observer) {
     typename Loop::Options options;
     options.torque_limit = s.T;  // (2)
     const Loop loop(robot, Controller(robot, g, s_P, s_D), surface, trajectory, options);
-    simulate(loop, loop.initial_state(s.q0, Eigen::Vector3d::Zero()), settings,
-             [&](double t, const typename Loop::State& X) { observer(loop, loop.signals(t, X)); });
+    f(loop, loop.initial_state(s.q0, Eigen::Vector3d::Zero()));
   };
   auto with_robot = [&](const auto& trajectory) {
     if (s.robot == StiffnessScenario::Robot::rotradi) {
@@ -228,6 +224,19 @@ void run(const StiffnessScenario& s, Observer&& observer) {
   } else {
     with_robot(SetPoint<double, 3>(s.desired));
   }
+}
+
+/// Simulates scenario s (RK4 at s.step for s.duration), calling observer(loop, signals) every 1 ms.
+template <template <class> class Variant = SameController, class Observer>
+void run(const StiffnessScenario& s, Observer&& observer) {
+  SimulationSettings settings;
+  settings.step = s.step;
+  settings.duration = s.duration;
+  with_loop<Variant>(s, [&](const auto& loop, const auto& X0) {
+    using State = std::decay_t<decltype(X0)>;
+    simulate(loop, X0, settings,
+             [&](double t, const State& X) { observer(loop, loop.signals(t, X)); });
+  });
 }
 
 }  // namespace ictl::scenarios

@@ -87,14 +87,34 @@ class ClosedLoop {
     State X;
     X.template head<N>() = q0;
     X.template segment<N>(N) = qd0;
-    const auto trig = Model::trig(q0);
-    MeasurementType m;
-    m.q = q0;
-    m.qd = qd0;
-    m.x = plant_.position(trig);
-    m.fe = environment_.force(m.x, plant_.jacobian(trig) * qd0);
-    X.template tail<NC>() = controller_.initial_state(m);
+    X.template tail<NC>() = controller_.initial_state(measure(q0, qd0));
     return X;
+  }
+
+  /// What the controller reads at plant state (q, qd): joint state, end-effector position, contact
+  /// force.
+  MeasurementType measure(const JointVector& q, const JointVector& qd) const {
+    MeasurementType m;
+    m.q = q;
+    m.qd = qd;
+    const auto trig = Model::trig(q);
+    m.x = plant_.position(trig);
+    m.fe = environment_.force(m.x, plant_.jacobian(trig) * qd);
+    return m;
+  }
+
+  /// Plant acceleration under the applied torque tau (after the limits), with the contact force.
+  JointVector plant_acceleration(const JointVector& q, const JointVector& qd,
+                                 const JointVector& tau) const {
+    const auto trig = Model::trig(q);
+    const TaskVector x = plant_.position(trig);
+    const TaskVector fe = environment_.force(x, plant_.jacobian(trig) * qd);
+    return forward_dynamics(plant_, trig, qd, tau, fe);
+  }
+
+  /// The actuator limits (2): tau_i = T_i sat(u_i / T_i).
+  JointVector saturate(const JointVector& u) const {
+    return u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
   }
 
   Signals signals(Scalar t, const State& X) const {
@@ -159,10 +179,6 @@ class ClosedLoop {
   }
 
  private:
-  JointVector saturate(const JointVector& u) const {
-    return u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
-  }
-
   Model plant_;
   Controller controller_;
   Environment environment_;

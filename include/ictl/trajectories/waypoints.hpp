@@ -45,7 +45,8 @@ class PiecewiseLinearPath {
                    waypoints.size(), " waypoints and ", durations.size(), " durations");
     }
     if (count_ > MaxWaypoints) {
-      detail::fail(where, ": ", count_, " waypoints exceed the capacity MaxWaypoints = ", MaxWaypoints);
+      detail::fail(where, ": ", count_,
+                   " waypoints exceed the capacity MaxWaypoints = ", MaxWaypoints);
     }
     for (int k = 0; k < count_; ++k) {
       detail::require_all_finite(where, "waypoint", waypoints[k]);
