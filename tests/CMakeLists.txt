@@ -37,3 +37,13 @@ ictl_test(test_stiffness_scenarios)
 ictl_test(test_no_allocation)
 target_link_libraries(test_no_allocation PRIVATE ictl_allocation_counter)
 ictl_test(test_fixed_period)
+
+# Agreement with Orocos KDL, when Debian's liborocos-kdl-dev is installed.
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  ictl_test(test_kdl)
+  target_include_directories(test_kdl PRIVATE ${PROJECT_SOURCE_DIR}/bench ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(test_kdl PRIVATE ${orocos_kdl_LIBRARIES})
+else()
+  message(STATUS "ictl: Orocos KDL not found, test_kdl skipped (apt-get install liborocos-kdl-dev)")
+endif()
