@@ -1,1 +1,27 @@
-# Benchmarks are added by the performance work; this folder holds them.
+# Google Benchmark suite: the library against dynamic-size Eigen, Orocos KDL and MuJoCo peers, all in
+# one binary. KDL and MuJoCo are optional: their benchmarks are left out when the package is absent.
+add_executable(ictl_bench bench_ictl.cpp)
+target_include_directories(ictl_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(ictl_bench PRIVATE ictl::ictl ictl_warnings benchmark::benchmark)
+if(TARGET ictl_allocation_counter)
+  target_link_libraries(ictl_bench PRIVATE ictl_allocation_counter)
+else()
+  target_sources(ictl_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
+endif()
+
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  target_compile_definitions(ictl_bench PRIVATE ICTL_BENCH_HAVE_KDL)
+  target_include_directories(ictl_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(ictl_bench PRIVATE ${orocos_kdl_LIBRARIES})
+else()
+  message(STATUS "ictl: Orocos KDL not found, its benchmarks are left out (apt-get install liborocos-kdl-dev)")
+endif()
+
+find_package(mujoco QUIET)
+if(mujoco_FOUND AND EXISTS /usr/include/libqhull_r)
+  target_compile_definitions(ictl_bench PRIVATE ICTL_BENCH_HAVE_MUJOCO)
+  target_link_libraries(ictl_bench PRIVATE mujoco::mujoco)
+else()
+  message(STATUS "ictl: MuJoCo not found, its benchmark is left out (apt-get install libmujoco-dev libqhull-dev)")
+endif()

@@ -9,15 +9,11 @@
 #include <kdl/jntspaceinertiamatrix.hpp>
 
 #include "ictl/models/rotradi.hpp"
+#include "peers/arm_bodies.hpp"
 
 namespace ictl_bench::kdl {
 
-/// Link data of the 2-DOF arm that give Table 1's theta_d1, theta_d3, theta_d4, theta_d5 exactly
-/// (theta_d2 = 0.083716): ROBOTS.md, section 1.
-struct ArmBodies {
-  double m1 = 23.902, m2 = 3.880, l1 = 0.45, l2 = 0.45;
-  double lc1 = 0.0909965, lc2 = 0.0479471, I1 = 1.265383, I2 = 0.0930802, g = 9.81;
-};
+using ArmBodies = ictl_bench::ArmBodies;
 
 /// The arm in its vertical plane (x to the side, y up), joints about z, angles from the downward
 /// vertical: the closed form's x1 = x, x2 = y. KDL expresses a segment's inertia in its tip frame,

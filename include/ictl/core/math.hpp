@@ -16,6 +16,15 @@ Scalar log_cosh(Scalar a) {
   return b - std::log(Scalar(2)) + std::log1p(std::exp(Scalar(-2) * b));
 }
 
+/// tanh(y) = u / (2 - u) with u = -expm1(-2|y|), sign restored: as accurate as std::tanh (a few
+/// ulp, tiny y included), about a third cheaper with glibc, never overflows, and non-decreasing
+/// after rounding (u is, and 2 - u is not increasing), which the saturation functions rely on.
+template <typename Scalar>
+Scalar tanh(Scalar y) {
+  const Scalar u = -std::expm1(Scalar(-2) * std::abs(y));
+  return std::copysign(u / (Scalar(2) - u), y);
+}
+
 /// sin and cos of a, b and a + b; the sum by the angle-addition identities (two products instead of
 /// a third sin/cos pair).
 template <typename Scalar>

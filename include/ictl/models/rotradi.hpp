@@ -120,7 +120,7 @@ class Rotradi {
   /// qd_k.
   JointMatrix coriolis_matrix(const Trig& t, const JointVector& qd) const {
     JointMatrix D[3];
-    inertia_partials(t, D);
+    inertia_partials(t).expand(D);
     const JointMatrix Mdot = D[1] * qd(1) + D[2] * qd(2);
     JointVector P[3];
     for (int k = 0; k < 3; ++k) {
@@ -135,12 +135,21 @@ class Rotradi {
     return C;
   }
 
-  /// C(q, qd) qd = Mdot qd - 1/2 [qd^T dM/dq_i qd]_i.
+  /// C(q, qd) qd = Mdot qd - 1/2 [qd^T dM/dq_i qd]_i, written out over the non-zero partials.
   JointVector coriolis(const Trig& t, const JointVector& qd) const {
-    JointMatrix D[3];
-    inertia_partials(t, D);
-    const JointVector Mdot_qd = (D[1] * qd(1) + D[2] * qd(2)) * qd;
-    return Mdot_qd - Scalar(0.5) * JointVector(0, qd.dot(D[1] * qd), qd.dot(D[2] * qd));
+    const Partials d = inertia_partials(t);
+    const Scalar w1 = qd(0), w2 = qd(1), w3 = qd(2);
+    const Scalar m00 = d.q2_00 * w2 + d.q3_00 * w3;  // Mdot entries
+    const Scalar m01 = d.q2_01 * w2 + d.q3_01 * w3;
+    const Scalar m02 = d.q2_02 * w2 + d.q3_02 * w3;
+    const Scalar m11 = d.q3_11 * w3;
+    const Scalar m12 = d.q3_12 * w3;
+    const Scalar quad2 = d.q2_00 * w1 * w1 + 2 * w1 * (d.q2_01 * w2 + d.q2_02 * w3);
+    const Scalar quad3 = d.q3_00 * w1 * w1 + 2 * w1 * (d.q3_01 * w2 + d.q3_02 * w3) +
+                         d.q3_11 * w2 * w2 + 2 * d.q3_12 * w2 * w3;
+    return JointVector(m00 * w1 + m01 * w2 + m02 * w3,
+                       m01 * w1 + m11 * w2 + m12 * w3 - Scalar(0.5) * quad2,
+                       m02 * w1 + m12 * w2 - Scalar(0.5) * quad3);
   }
 
   JointVector gravity(const Trig& t) const {
@@ -164,31 +173,35 @@ class Rotradi {
   }
 
  private:
-  /// dM/dq_k, k = 0, 1, 2 (M does not depend on q1).
-  void inertia_partials(const Trig& t, JointMatrix (&D)[3]) const {
+  /// The non-zero entries of dM/dq2 and dM/dq3 (upper triangle; M does not depend on q1).
+  struct Partials {
+    Scalar q2_00, q2_01, q2_02;
+    Scalar q3_00, q3_01, q3_02, q3_11, q3_12;
+
+    void expand(JointMatrix (&D)[3]) const {
+      D[0].setZero();
+      D[1] << q2_00, q2_01, q2_02, q2_01, 0, 0, q2_02, 0, 0;
+      D[2] << q3_00, q3_01, q3_02, q3_01, q3_11, q3_12, q3_02, q3_12, 0;
+    }
+  };
+
+  Partials inertia_partials(const Trig& t) const {
     const Parameters& p = p_;
-    const Scalar b3 = p.l2 * t.s2 + p.lc3 * t.s23;
+    const Scalar b3 = p.l2 * t.s2 + p.lc3 * t.s23;  // reach of the forearm's COM
     const Scalar sc2 = t.s2 * t.c2;
     const Scalar sc23 = t.s23 * t.c23;
-    D[0].setZero();
-    D[1].setZero();
-    D[2].setZero();
-    // q2
-    D[1](0, 0) = 2 * p.m2 * p.lc2 * p.lc2 * sc2 + 2 * p.m3 * b3 * (p.l2 * t.c2 + p.lc3 * t.c23) +
-                 2 * (p.I2b - p.I2c) * sc2 + 2 * (p.I3b - p.I3c) * sc23;
-    D[1](0, 1) = -p.d * (p.m2 * p.lc2 * t.s2 + p.m3 * (p.l2 * t.s2 + p.lc3 * t.s23));
-    D[1](0, 2) = -p.d * p.m3 * p.lc3 * t.s23;
-    // q3
-    D[2](0, 0) = 2 * p.m3 * b3 * p.lc3 * t.c23 + 2 * (p.I3b - p.I3c) * sc23;
-    D[2](0, 1) = -p.d * p.m3 * p.lc3 * t.s23;
-    D[2](0, 2) = -p.d * p.m3 * p.lc3 * t.s23;
-    D[2](1, 1) = -2 * p.m3 * p.l2 * p.lc3 * t.s3;
-    D[2](1, 2) = -p.m3 * p.l2 * p.lc3 * t.s3;
-    for (int k = 1; k < 3; ++k) {
-      D[k](1, 0) = D[k](0, 1);
-      D[k](2, 0) = D[k](0, 2);
-      D[k](2, 1) = D[k](1, 2);
-    }
+    const Scalar arm3 = p.d * p.m3 * p.lc3 * t.s23;
+    Partials d{};
+    d.q2_00 = 2 * p.m2 * p.lc2 * p.lc2 * sc2 + 2 * p.m3 * b3 * (p.l2 * t.c2 + p.lc3 * t.c23) +
+              2 * (p.I2b - p.I2c) * sc2 + 2 * (p.I3b - p.I3c) * sc23;
+    d.q2_01 = -p.d * (p.m2 * p.lc2 * t.s2 + p.m3 * p.l2 * t.s2) - arm3;
+    d.q2_02 = -arm3;
+    d.q3_00 = 2 * p.m3 * b3 * p.lc3 * t.c23 + 2 * (p.I3b - p.I3c) * sc23;
+    d.q3_01 = -arm3;
+    d.q3_02 = -arm3;
+    d.q3_11 = -2 * p.m3 * p.l2 * p.lc3 * t.s3;
+    d.q3_12 = -p.m3 * p.l2 * p.lc3 * t.s3;
+    return d;
   }
 
   Parameters p_;

@@ -56,7 +56,7 @@ class TanhSaturation {
   Scalar operator()(Scalar s) const {
     // Below 1e-8 M, tanh(s/M) = s/M to double precision; returning s keeps tiny (even denormal)
     // arguments from underflowing to 0 in s / M.
-    return std::abs(s) < Scalar(1e-8) * M_ ? s : M_ * std::tanh(s / M_);
+    return std::abs(s) < Scalar(1e-8) * M_ ? s : M_ * detail::tanh(s / M_);
   }
   Scalar derivative(Scalar s) const {
     const Scalar t = std::tanh(s / M_);
@@ -97,7 +97,7 @@ class LinearTanhSaturation {
       return s;
     }
     const Scalar w = M_ - L_;
-    return std::copysign(L_ + w * std::tanh((a - L_) / w), s);
+    return std::copysign(L_ + w * detail::tanh((a - L_) / w), s);
   }
   Scalar derivative(Scalar s) const {
     const Scalar a = std::abs(s);
