@@ -320,26 +320,47 @@ struct StiffnessInputs {
   std::array<ictl::Measurement<double, 3, 3>, kStates> m;
   std::array<ictl::TaskReference<double, 3>, kStates> r;
 };
+
+// Two input sets: states along the paper's Test 2 run of the robot (what the law sees in use; most
+// saturations in their linear range), and random states with 5 cm errors and fast motions (most
+// arguments in the tanh tails, data-dependent branches mispredicted).
 template <class Robot>
-const StiffnessInputs<Robot>& stiffness_inputs() {
-  static const StiffnessInputs<Robot> in = [] {
-    StiffnessInputs<Robot> v;
-    const auto dx = random_vectors<3>(9, 0.05);
-    for (int k = 0; k < kStates; ++k) {
-      v.m[k].q = q3s[k];
-      v.m[k].qd = qd3s[k];
-      v.m[k].x = robot3<Robot>().position(Robot::trig(q3s[k]));
-      v.r[k].x = v.m[k].x + dx[k];
-    }
+StiffnessInputs<Robot> make_stiffness_inputs(bool from_scenario) {
+  StiffnessInputs<Robot> v;
+  if (from_scenario) {
+    const bool rot = std::is_same<Robot, ictl::Rotradi<>>::value;
+    const auto s =
+        rot ? ictl::scenarios::stiffness_t2_rotradi() : ictl::scenarios::stiffness_t2_scara();
+    int k = 0, sample = 0;
+    const int every = static_cast<int>(s.duration * 1000) / kStates;
+    ictl::scenarios::run(s, [&](const auto&, const auto& sig) {
+      if (sample++ % every == 0 && k < kStates) {
+        v.m[k] = sig.measurement;
+        v.r[k] = sig.reference;
+        ++k;
+      }
+    });
     return v;
-  }();
+  }
+  const auto dx = random_vectors<3>(9, 0.05);
+  for (int k = 0; k < kStates; ++k) {
+    v.m[k].q = q3s[k];
+    v.m[k].qd = qd3s[k];
+    v.m[k].x = robot3<Robot>().position(Robot::trig(q3s[k]));
+    v.r[k].x = v.m[k].x + dx[k];
+  }
+  return v;
+}
+template <class Robot, bool FromScenario = true>
+const StiffnessInputs<Robot>& stiffness_inputs() {
+  static const StiffnessInputs<Robot> in = make_stiffness_inputs<Robot>(FromScenario);
   return in;
 }
 
-template <class Robot, ictl::StiffnessForm Form>
+template <class Robot, ictl::StiffnessForm Form, bool FromScenario = true>
 void BM_Stiffness_Compute(benchmark::State& s) {
   const auto law = stiffness_law<Robot>(Form);
-  const auto& in = stiffness_inputs<Robot>();
+  const auto& in = stiffness_inputs<Robot, FromScenario>();
   timed(s, [&](int k) { benchmark::DoNotOptimize(law.compute(in.m[k], in.r[k])); });
 }
 template <class Robot, ictl::StiffnessForm Form>
@@ -350,9 +371,9 @@ void BM_Stiffness_Step(benchmark::State& s) {
   timed(s,
         [&](int k) { benchmark::DoNotOptimize(ictl::step(law, in.m[k], in.r[k], state, 1e-3)); });
 }
-template <class Robot, ictl::StiffnessForm Form>
+template <class Robot, ictl::StiffnessForm Form, bool FromScenario = true>
 void BM_Stiffness_Compute_Dynamic(benchmark::State& s) {
-  const auto& in = stiffness_inputs<Robot>();
+  const auto& in = stiffness_inputs<Robot, FromScenario>();
   ictl_bench::dynamic::SaturatingStiffness law{
       Vec3(1550, 1550, 1250), Vec3(100, 100, 370), Vec3(22.5, 18, 57.15),
       Vec3(25, 20, 63.5),     Vec3(3, 3, 32),      Form == ictl::StiffnessForm::spd};
@@ -375,6 +396,15 @@ using Rot = ictl::Rotradi<>;
 using Sca = ictl::Scara<>;
 constexpr auto kSpSd = ictl::StiffnessForm::sp_sd;
 constexpr auto kSpd = ictl::StiffnessForm::spd;
+constexpr bool kRandom = false;
+BENCHMARK_TEMPLATE(BM_Stiffness_Compute, Rot, kSpSd, kRandom)
+    ->Name("BM_SpSd_Rotradi_Compute_RandomStates");
+BENCHMARK_TEMPLATE(BM_Stiffness_Compute_Dynamic, Rot, kSpSd, kRandom)
+    ->Name("BM_SpSd_Rotradi_Compute_Dynamic_RandomStates");
+BENCHMARK_TEMPLATE(BM_Stiffness_Compute, Rot, kSpd, kRandom)
+    ->Name("BM_Spd_Rotradi_Compute_RandomStates");
+BENCHMARK_TEMPLATE(BM_Stiffness_Compute_Dynamic, Rot, kSpd, kRandom)
+    ->Name("BM_Spd_Rotradi_Compute_Dynamic_RandomStates");
 BENCHMARK_TEMPLATE(BM_Stiffness_Compute, Rot, kSpSd)->Name("BM_SpSd_Rotradi_Compute");
 BENCHMARK_TEMPLATE(BM_Stiffness_Step, Rot, kSpSd)->Name("BM_SpSd_Rotradi_Step");
 BENCHMARK_TEMPLATE(BM_Stiffness_Compute_Dynamic, Rot, kSpSd)
@@ -532,8 +562,8 @@ void check_peers() {
         Vec3(1550, 1550, 1250), Vec3(100, 100, 370), Vec3(22.5, 18, 57.15),
         Vec3(25, 20, 63.5),     Vec3(3, 3, 32),      form == kSpd};
     for (int k = 0; k < kStates; ++k) {
-      const auto& ir = stiffness_inputs<Rot>();
-      const auto& is = stiffness_inputs<Sca>();
+      const auto& ir = k % 2 ? stiffness_inputs<Rot>() : stiffness_inputs<Rot, false>();
+      const auto& is = k % 2 ? stiffness_inputs<Sca>() : stiffness_inputs<Sca, false>();
       const Eigen::VectorXd ur = dyn_s.evaluate(
           ir.m[k].q, ir.m[k].qd, ir.m[k].x, ir.r[k].x,
           [](const Eigen::VectorXd& v) { return ictl_bench::dynamic::rotradi_jacobian(v); },

@@ -84,7 +84,7 @@ TEST(ImpedanceTest1, ImpedanceErrorSettlesInAFewMillimetres) {
 
 TEST(ImpedanceTest1, KinematicEstimatesConvergeToTheLinkLengths) {
   // Paper: "the kinematic parameters converge to values close to the real ones, regardless of the
-  // initial conditions" (0.5, 0.6). Measured: within 3e-14 m of 0.45 m from t = 1 s on; 1 mm is
+  // initial conditions" (0.5, 0.6). Measured: within 9e-13 m of 0.45 m from t = 1 s on; 1 mm is
   // the "close to" of the text.
   const auto& tr = trace(t1());
   const double e = max_over(tr, 1.0, 10.0, [](const Sample& s) {

@@ -77,7 +77,7 @@ class TanhSaturation {
 template <typename Scalar = double>
 class LinearTanhSaturation {
  public:
-  LinearTanhSaturation(Scalar L, Scalar M) : L_(L), M_(M) {
+  LinearTanhSaturation(Scalar L, Scalar M) : L_(L), M_(M), w_(M - L), inv_w_(Scalar(1) / (M - L)) {
     constexpr const char* where = "ictl::LinearTanhSaturation";
     detail::require_positive(where, "L", L);
     detail::require_positive(where, "M", M);
@@ -96,8 +96,7 @@ class LinearTanhSaturation {
     if (a <= L_) {
       return s;
     }
-    const Scalar w = M_ - L_;
-    return std::copysign(L_ + w * detail::tanh((a - L_) / w), s);
+    return std::copysign(L_ + w_ * detail::tanh((a - L_) * inv_w_), s);
   }
   Scalar derivative(Scalar s) const {
     const Scalar a = std::abs(s);
@@ -128,6 +127,8 @@ class LinearTanhSaturation {
  private:
   Scalar L_;
   Scalar M_;
+  Scalar w_;      // M - L, the height of the tanh tail
+  Scalar inv_w_;  // 1 / (M - L): the real-time path multiplies
 };
 
 }  // namespace ictl

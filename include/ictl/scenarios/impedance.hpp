@@ -51,7 +51,7 @@ struct ImpedanceScenario {
 
   // Unstated in the paper (docs/reproduction.md gives the reasons).
   double duration = 10.0;
-  double step = 2e-5;        ///< (41) as printed needs h <= 5e-5 s to be step-independent
+  double step = 1e-4;        ///< step-independent from 2e-4 s down; (41) as printed needs 2e-5 s
   bool clip_torque = false;  ///< apply T = (150, 15) N m to the command
   Vec2 torque_limit = Vec2(150.0, 15.0);  ///< T1, T2 of [AI] Section 5
   bool friction = true;                   ///< Section 5 friction in the plant
@@ -103,6 +103,9 @@ inline ImpedanceScenario impedance_t2_ring(double phase = 0.0) {
   s.gains.K_d = {150.0, 150.0};
   s.gains.Gamma_k = {5.0, 5.0};
   s.gains.Gamma_d << 30000.0, 0.1, 5.0, 500.0, 2.5;
+  // As printed, the 35 cm initial error makes the start violent: the run is step-independent only
+  // from 5e-5 s down and diverges at 1e-4 s (docs/reproduction.md); 2e-5 s leaves a factor 2.5.
+  s.step = phase == 0.0 ? 2e-5 : 1e-4;
   return s;
 }
 
