@@ -644,10 +644,27 @@ void check_peers() {
 #endif
 }
 
+// Google Benchmark's memory manager, fed by the same process-wide counter: its extra run of each
+// benchmark reports allocs_per_iter in the JSON output.
+class CountingMemoryManager : public benchmark::MemoryManager {
+ public:
+  void Start() override { start_ = ictl_support::allocations(); }
+  void Stop(Result& result) override {
+    result.num_allocs = ictl_support::allocations() - start_;
+    result.max_bytes_used = 0;
+  }
+  void Stop(Result* result) override { Stop(*result); }
+
+ private:
+  std::int64_t start_ = 0;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   check_peers();
+  CountingMemoryManager memory;
+  benchmark::RegisterMemoryManager(&memory);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
