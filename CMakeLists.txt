@@ -15,6 +15,7 @@ option(ICTL_BUILD_TESTS "Build the GoogleTest suite" ${_ictl_top})
 option(ICTL_BUILD_EXAMPLES "Build the example and reproduction programs" ${_ictl_top})
 option(ICTL_BUILD_BENCHMARKS "Build the Google Benchmark programs (if benchmark is found)" ${_ictl_top})
 option(ICTL_WERROR "Treat compiler warnings as errors" OFF)
+option(ICTL_SANITIZE "The build runs under AddressSanitizer/UBSan (skips the allocation-counting tests, which replace malloc)" OFF)
 option(ICTL_EIGEN_NO_MALLOC "Build the tests with EIGEN_RUNTIME_NO_MALLOC (Eigen asserts on allocation in guarded scopes)" OFF)
 
 # The project's own programs build as strict C++17; users' projects only need cxx_std_17 (below).
@@ -53,6 +54,19 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ictlConfigVersion.
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/ictlConfigVersion.cmake"
         DESTINATION ${ICTL_CMAKE_DIR})
+configure_file(cmake/ictl.pc.in "${CMAKE_CURRENT_BINARY_DIR}/ictl.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ictl.pc" DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+
+# --- API reference (Doxygen, optional) -----------------------------------------------------------
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(docs/Doxyfile.in "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
+  add_custom_target(docs COMMAND Doxygen::doxygen "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile"
+                    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+                    COMMENT "API reference into ${CMAKE_CURRENT_BINARY_DIR}/docs/html" VERBATIM)
+else()
+  message(STATUS "ictl: Doxygen not found, no `docs` target (apt-get install doxygen)")
+endif()
 
 # --- Project's own programs ----------------------------------------------------------------------
 add_library(ictl_warnings INTERFACE)

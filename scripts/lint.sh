@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Checks the code against .clang-format and .clang-tidy; fails on any finding.
+# Checks the code against .clang-format and .clang-tidy and builds the API reference; fails on any
+# finding or Doxygen warning.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev clang-format clang-tidy
+"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev clang-format clang-tidy \
+  doxygen
 cd "$root"
 mapfile -t files < <(git ls-files '*.hpp' '*.cpp')
 clang-format --dry-run -Werror "${files[@]}"
@@ -12,4 +14,6 @@ cmake -S "$root" -B "$build" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DICTL_BUILD_BEN
 # clang-tidy reports its suppressed (system header) warnings as a count on stderr: filtered out.
 git ls-files 'examples/*.cpp' 'tests/*.cpp' 'bench/*.cpp' |
   xargs -P 2 -n 1 clang-tidy -p "$build" --quiet 2> >(grep -v "warnings generated" >&2)
-echo "lint: clean"
+# The API reference: Doxygen fails on any warning (docs/Doxyfile.in).
+cmake --build "$build" --target docs
+echo "lint: clean (format, clang-tidy, Doxygen)"

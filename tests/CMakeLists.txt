@@ -28,14 +28,18 @@ endif()
 
 add_test(NAME install_and_consume
          COMMAND ${CMAKE_COMMAND} -DICTL_BUILD=${CMAKE_BINARY_DIR} -DICTL_SOURCE=${PROJECT_SOURCE_DIR}
+                 -DICTL_VERSION=${PROJECT_VERSION}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 ictl_test(test_saturation)
 ictl_test(test_stiffness_models)
 ictl_test(test_saturating_stiffness)
 ictl_test(test_stiffness_scenarios)
 
-ictl_test(test_no_allocation)
-target_link_libraries(test_no_allocation PRIVATE ictl_allocation_counter)
+# Replaces malloc, which the sanitizers do as well: left out of sanitizer builds.
+if(NOT ICTL_SANITIZE)
+  ictl_test(test_no_allocation)
+  target_link_libraries(test_no_allocation PRIVATE ictl_allocation_counter)
+endif()
 ictl_test(test_fixed_period)
 
 # Agreement with Orocos KDL, when Debian's liborocos-kdl-dev is installed.

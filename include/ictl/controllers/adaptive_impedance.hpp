@@ -132,6 +132,7 @@ class AdaptiveImpedanceController {
   /// \param gains     K_D, M_d, B_d, K_d, Gamma_d, Gamma_k, Lambda_k, lambda, lambda_a
   /// \param theta_d0  theta_d^(0); M0^ is the model's inertia at it and must be positive definite
   /// \param theta_k0  theta_k^(0)
+  /// \param acceleration where qdd comes from: the filter of [AI] Section 5, or the measurement
   /// \throws std::invalid_argument naming the violated condition: positive definite diagonal gains,
   ///         (12) b_di >= sqrt(4 k_di m_di), (20) min k_Di > max m_di, M0^ > 0, lambda, lambda_a >
   ///         0.

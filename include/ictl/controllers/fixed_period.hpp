@@ -6,8 +6,10 @@
 
 namespace ictl {
 
-/// \param controller any controller with evaluate(measurement, reference, state)
-/// \param state      the controller's state, advanced in place by dt
+/// \param controller  any controller with evaluate(measurement, reference, state)
+/// \param measurement this tick's sensor readings
+/// \param reference   the desired motion at this tick
+/// \param state       the controller's state, advanced in place by dt
 /// \param dt         the loop period [s]
 /// \returns the controller's output for this tick (output.u is the torque to send)
 template <class Controller>

@@ -45,6 +45,7 @@ class Scara {
   /// \param theta  theta_1..theta_10: inertia (1-4), viscous and Coulomb friction (5-10)
   /// \param link   length of both horizontal links [m]
   /// \param z0     height of the tool tip at q3 = 0 [m]
+  /// \param gravity gravitational acceleration [m/s^2]
   explicit Scara(const Parameters& theta = paper_parameters(), Scalar link = Scalar(0.45),
                  Scalar z0 = Scalar(0.1492), Scalar gravity = Scalar(9.81))
       : theta_(theta),
