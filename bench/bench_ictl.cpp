@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <random>
 
 #include "ictl/ictl.hpp"
@@ -38,7 +39,9 @@ std::array<Eigen::Matrix<double, N, 1>, kStates> random_vectors(unsigned seed, d
   std::uniform_real_distribution<double> u(-scale, scale);
   std::array<Eigen::Matrix<double, N, 1>, kStates> out;
   for (auto& v : out) {
-    for (int i = 0; i < N; ++i) v(i) = u(gen);
+    for (int i = 0; i < N; ++i) {
+      v(i) = u(gen);
+    }
   }
   return out;
 }
@@ -288,7 +291,9 @@ void BM_AdaptiveImpedance_Step_Dynamic(benchmark::State& s) {
   const auto& in = impedance_inputs();
   const ictl_bench::dynamic::AdaptiveImpedance law(ring().gains, ring().K_P, ring().theta_d0);
   std::array<Eigen::VectorXd, kStates> states;
-  for (int k = 0; k < kStates; ++k) states[k] = in.s[k];
+  for (int k = 0; k < kStates; ++k) {
+    states[k] = in.s[k];
+  }
   Eigen::VectorXd sdot;
   timed(s, [&](int k) {
     const Eigen::VectorXd u = law.evaluate(in.m[k].q, in.m[k].qd, in.m[k].x, in.m[k].fe, in.r[k].x,
@@ -431,10 +436,14 @@ void BM_Rk4Step(benchmark::State& state, Scenario scenario) {
     double t = 0;
     const double h = scenario.step;
     // Advance 0.5 s first, so the step is timed on a moving, contacting state.
-    for (int k = 0; k < static_cast<int>(0.5 / h); ++k, t += h) X = ictl::rk4_step(f, t, X, h);
+    for (int k = 0; k < static_cast<int>(0.5 / h); ++k, t += h) {
+      X = ictl::rk4_step(f, t, X, h);
+    }
     const State start = X;
     timed(state, [&](int k) {
-      if (k == 0) X = start;  // stay near the same part of the run
+      if (k == 0) {
+        X = start;  // stay near the same part of the run
+      }
       X = ictl::rk4_step(f, t, X, h);
       benchmark::DoNotOptimize(X);
     });
@@ -539,7 +548,9 @@ void check_peers() {
         e,
         (Eigen::VectorXd(arm().gravity(t)) - ictl_bench::dynamic::arm_gravity(q2s[k], d)).norm());
   }
-  if (e > 1e-12) disagree("dynamic-size 2-DOF model", e);
+  if (e > 1e-12) {
+    disagree("dynamic-size 2-DOF model", e);
+  }
 
   const auto& in = impedance_inputs();  // dynamic-size adaptive impedance law
   const ictl_bench::dynamic::AdaptiveImpedance dyn(ring().gains, ring().K_P, ring().theta_d0);
@@ -552,7 +563,9 @@ void check_peers() {
     e = std::max(e, (u - Eigen::VectorXd(out.u)).norm() / (1 + out.u.norm()));
     e = std::max(e, (sdot - Eigen::VectorXd(out.state_dot)).norm() / (1 + out.state_dot.norm()));
   }
-  if (e > 1e-10) disagree("dynamic-size adaptive impedance law", e);
+  if (e > 1e-10) {
+    disagree("dynamic-size adaptive impedance law", e);
+  }
 
   e = 0;  // dynamic-size stiffness laws
   for (auto form : {kSpSd, kSpd}) {
@@ -576,7 +589,9 @@ void check_peers() {
       e = std::max(e, (us - Eigen::VectorXd(sca.compute(is.m[k], is.r[k]))).norm());
     }
   }
-  if (e > 1e-10) disagree("dynamic-size stiffness law", e);
+  if (e > 1e-10) {
+    disagree("dynamic-size stiffness law", e);
+  }
 
 #ifdef ICTL_BENCH_HAVE_KDL
   {
@@ -602,7 +617,9 @@ void check_peers() {
                     (c3 - rotradi().coriolis(t3, qd3s[k])).norm(),
                     (g3 - rotradi().gravity(t3)).norm()});
     }
-    if (e > 1e-10) disagree("Orocos KDL", e);
+    if (e > 1e-10) {
+      disagree("Orocos KDL", e);
+    }
     std::printf("peers agree: KDL M, C qd, g to %.2g\n", e);
   }
 #endif
@@ -637,8 +654,12 @@ void check_peers() {
       y = ictl::rk4_step(f, 0.0, y, h);
       es = std::max({es, (mj.q() - y.head<2>()).norm(), (mj.qd() - y.tail<2>()).norm()});
     }
-    if (em > 1e-9) disagree("MuJoCo's M and bias force", em);
-    if (es > 1e-9) disagree("MuJoCo's RK4 step", es);
+    if (em > 1e-9) {
+      disagree("MuJoCo's M and bias force", em);
+    }
+    if (es > 1e-9) {
+      disagree("MuJoCo's RK4 step", es);
+    }
     std::printf("peers agree: MuJoCo M and bias to %.2g, one RK4 step to %.2g\n", em, es);
   }
 #endif
@@ -661,13 +682,18 @@ class CountingMemoryManager : public benchmark::MemoryManager {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   check_peers();
   CountingMemoryManager memory;
   benchmark::RegisterMemoryManager(&memory);
   benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+    return 1;
+  }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "ictl_bench: %s\n", e.what());
+  return 1;
 }

@@ -51,3 +51,15 @@ if(orocos_kdl_FOUND)
 else()
   message(STATUS "ictl: Orocos KDL not found, test_kdl skipped (apt-get install liborocos-kdl-dev)")
 endif()
+
+# MuJoCo models and runs against the closed forms and the built-in plant, when libmujoco-dev (and
+# libqhull-dev, which its CMake target names) are installed.
+find_package(mujoco QUIET)
+if(mujoco_FOUND AND EXISTS /usr/include/libqhull_r)
+  ictl_test(test_mujoco)
+  target_include_directories(test_mujoco PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+  target_link_libraries(test_mujoco PRIVATE mujoco::mujoco)
+  target_compile_definitions(test_mujoco PRIVATE ICTL_MJCF_DIR="${PROJECT_SOURCE_DIR}/models/mjcf")
+else()
+  message(STATUS "ictl: MuJoCo not found, test_mujoco skipped (apt-get install libmujoco-dev libqhull-dev)")
+endif()

@@ -46,8 +46,9 @@ std::vector<Eigen::VectorXd> sampled(const Loop& loop, const typename Loop::Stat
 double max_distance(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
   EXPECT_EQ(a.size(), b.size());
   double d = 0;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
     d = std::max(d, (a[k] - b[k]).norm());
+  }
   return d;
 }
 
@@ -56,12 +57,16 @@ void expect_first_order(const Loop& loop, const typename Loop::State& X0,
                         const std::vector<double>& periods, const char* name) {
   const auto ref = continuous(loop, X0);
   std::vector<double> err;
-  for (double dt : periods) err.push_back(max_distance(sampled(loop, X0, dt), ref));
+  err.reserve(periods.size());
+  for (double dt : periods) {
+    err.push_back(max_distance(sampled(loop, X0, dt), ref));
+  }
   for (std::size_t i = 0; i < periods.size(); ++i) {
     std::printf("%s: dt = %.3g s, max |q - q_continuous| = %.3g rad", name, periods[i], err[i]);
-    if (i > 0)
+    if (i > 0) {
       std::printf(", observed order %.2f",
                   std::log(err[i - 1] / err[i]) / std::log(periods[i - 1] / periods[i]));
+    }
     std::printf("\n");
   }
   for (std::size_t i = 1; i < periods.size(); ++i) {

@@ -1,4 +1,5 @@
-// Everything of the library in one include.
+// Everything of the library in one include (the optional MuJoCo adapter, ictl/mujoco/plant.hpp,
+// is included on its own: it needs MuJoCo).
 #pragma once
 
 #include "ictl/version.hpp"
@@ -31,6 +32,7 @@
 #include "ictl/sim/simulate.hpp"
 
 #include "ictl/io/csv.hpp"
+#include "ictl/io/record.hpp"
 
 #include "ictl/scenarios/impedance.hpp"
 #include "ictl/scenarios/stiffness.hpp"

@@ -53,9 +53,10 @@ struct ImpedanceScenario {
   double duration = 10.0;
   double step = 1e-4;        ///< step-independent from 2e-4 s down; (41) as printed needs 2e-5 s
   bool clip_torque = false;  ///< apply T = (150, 15) N m to the command
-  Vec2 torque_limit = Vec2(150.0, 15.0);  ///< T1, T2 of [AI] Section 5
-  bool friction = true;                   ///< Section 5 friction in the plant
-  bool coulomb_friction = true;           ///< its Coulomb part (the viscous part stays when false)
+  Vec2 torque_limit = Vec2(150.0, 15.0);                   ///< T1, T2 of [AI] Section 5
+  Arm::DynParams plant_dynamics = Arm::table1_dynamics();  ///< the plant's theta_d (Table 1)
+  bool friction = true;                                    ///< Section 5 friction in the plant
+  bool coulomb_friction = true;  ///< its Coulomb part (the viscous part stays when false)
 };
 
 /// [AI] Test 1: unconstrained tracking of the Lissajous curve (39).
@@ -136,7 +137,7 @@ void with_loop(const ImpedanceScenario& s, F&& f) {
     friction =
         Arm::Friction(friction.viscous(), Arm::JointVector::Zero(), Arm::JointVector::Zero());
   }
-  const Arm plant(Arm::table1_kinematics(), Arm::table1_dynamics(), friction);
+  const Arm plant(Arm::table1_kinematics(), s.plant_dynamics, friction);
   const auto q0 = initial_joints(s);
 
   auto go = [&](const auto& potential, const auto& environment, const auto& trajectory) {

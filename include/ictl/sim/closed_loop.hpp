@@ -9,6 +9,7 @@
 
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
+#include "ictl/io/record.hpp"
 #include "ictl/sim/forward_dynamics.hpp"
 
 namespace ictl {
@@ -164,18 +165,11 @@ class ClosedLoop {
     return dX;
   }
 
-  /// The columns every run logs (names of ../docs output contract), then the controller's own.
+  /// The columns of the output contract at s, then the controller's own.
   template <class Row>
   void record(const Signals& s, Row& row) const {
-    row.add("t", s.t);
-    row.add("q", s.measurement.q);
-    row.add("dq", s.measurement.qd);
-    row.add("u", s.output.u);
-    row.add("tau", s.tau);
-    row.add("x", s.measurement.x);
-    row.add("xd", s.reference.x);
-    row.add("fe", s.measurement.fe);
-    controller_.record(s.output, s.controller_state, row);
+    record_columns(row, s.t, s.measurement, s.reference, s.output, s.tau, controller_,
+                   s.controller_state);
   }
 
  private:

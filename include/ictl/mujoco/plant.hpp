@@ -1,0 +1,240 @@
+// MuJoCo as the plant of any controller of the library (optional: needs MuJoCo, e.g. Debian's
+// libmujoco-dev; link mujoco::mujoco). Each control period the adapter reads the joint state from
+// mjData and the end effector from a site, evaluates the library's environment model at it (so the
+// contact is the same law as in the built-in simulator), runs the controller's fixed-period step,
+// and applies tau - J^T f_e through qfrc_applied, held over the period while MuJoCo integrates
+// (mj_step with the model's integrator, RK4 in the shipped models).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "ictl/controllers/fixed_period.hpp"
+#include "ictl/core/types.hpp"
+#include "ictl/core/validate.hpp"
+#include "ictl/sim/simulate.hpp"
+
+namespace ictl::mujoco {
+
+/// An mjModel with its mjData, loaded from an MJCF file or string.
+class Model {
+ public:
+  /// \throws std::runtime_error with MuJoCo's message when the model does not load
+  static Model from_file(const std::string& path) {
+    char error[1000] = "";
+    mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+    if (m == nullptr) {
+      throw std::runtime_error("ictl::mujoco::Model: cannot load " + path + ": " + error);
+    }
+    return Model(m);
+  }
+  static Model from_string(const std::string& xml) {
+    auto vfs = std::make_unique<mjVFS>();
+    mj_defaultVFS(vfs.get());
+    if (mj_makeEmptyFileVFS(vfs.get(), "model.xml", static_cast<int>(xml.size())) != 0) {
+      throw std::runtime_error("ictl::mujoco::Model: cannot stage the MJCF text");
+    }
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "model.xml")], xml.data(), xml.size());
+    char error[1000] = "";
+    mjModel* m = mj_loadXML("model.xml", vfs.get(), error, sizeof error);
+    mj_deleteVFS(vfs.get());
+    if (m == nullptr) {
+      throw std::runtime_error(std::string("ictl::mujoco::Model: ") + error);
+    }
+    return Model(m);
+  }
+
+  Model(Model&& o) noexcept : m_(o.m_), d_(o.d_) {
+    o.m_ = nullptr;
+    o.d_ = nullptr;
+  }
+  Model& operator=(Model&&) = delete;
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+  ~Model() {
+    if (d_ != nullptr) {
+      mj_deleteData(d_);
+    }
+    if (m_ != nullptr) {
+      mj_deleteModel(m_);
+    }
+  }
+
+  mjModel* model() const { return m_; }
+  mjData* data() const { return d_; }
+  double timestep() const { return m_->opt.timestep; }
+
+ private:
+  explicit Model(mjModel* m) : m_(m), d_(mj_makeData(m)) {}
+  mjModel* m_;
+  mjData* d_;
+};
+
+/// Reads a robot of N joints (the first N degrees of freedom) and an end-effector site of a MuJoCo
+/// model as the library's measurement, in a task frame that is a fixed selection of world axes.
+template <int N, int M>
+class Plant {
+ public:
+  using JointVector = Vector<double, N>;
+  using TaskVector = Vector<double, M>;
+  using Jacobian = Matrix<double, M, N>;
+  using MeasurementType = Measurement<double, N, M>;
+
+  /// \param model  the MuJoCo model (kept by reference)
+  /// \param site   name of the end-effector site
+  /// \param world_to_task rows select the task coordinates from world coordinates (e.g. x and z of
+  /// a
+  ///        planar arm in the x-z plane)
+  Plant(const Model& model, const std::string& site, const Matrix<double, M, 3>& world_to_task)
+      : model_(model), P_(world_to_task) {
+    if (model.model()->nv < N || model.model()->nq < N) {
+      detail::fail("ictl::mujoco::Plant: the model has ", model.model()->nv,
+                   " degrees of freedom, fewer than ", N);
+    }
+    site_ = mj_name2id(model.model(), mjOBJ_SITE, site.c_str());
+    if (site_ < 0) {
+      detail::fail("ictl::mujoco::Plant: no site named '", site, "' in the model");
+    }
+    if (model.model()->nv > kMaxDof) {
+      detail::fail("ictl::mujoco::Plant: at most ", kMaxDof, " degrees of freedom");
+    }
+  }
+
+  void set_state(const JointVector& q, const JointVector& qd) const {
+    mjData* d = model_.data();
+    for (int i = 0; i < N; ++i) {
+      d->qpos[i] = q(i);
+      d->qvel[i] = qd(i);
+    }
+    mj_forward(model_.model(), d);
+  }
+
+  JointVector q() const { return Eigen::Map<const JointVector>(model_.data()->qpos); }
+  JointVector qd() const { return Eigen::Map<const JointVector>(model_.data()->qvel); }
+  double time() const { return model_.data()->time; }
+
+  /// End-effector position and task Jacobian at the current state (kinematics must be current).
+  void kinematics(TaskVector& x, Jacobian& J) const {
+    const mjModel* m = model_.model();
+    mjData* d = model_.data();
+    const Vector<double, 3> p = Eigen::Map<const Vector<double, 3>>(d->site_xpos + 3 * site_);
+    x = P_ * p;
+    double jacp[3 * kMaxDof];
+    mj_jacSite(m, d, jacp, nullptr, site_);
+    const Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>, 0,
+                     Eigen::OuterStride<>>
+        jw(jacp, 3, m->nv, Eigen::OuterStride<>(m->nv));
+    J = P_ * jw.leftCols<N>();
+  }
+
+  /// The torque tau plus the contact torque -J^T f_e, held until the next call.
+  void apply(const JointVector& tau, const Jacobian& J, const TaskVector& fe) const {
+    const JointVector generalized = tau - J.transpose() * fe;
+    for (int i = 0; i < N; ++i) {
+      model_.data()->qfrc_applied[i] = generalized(i);
+    }
+  }
+
+  void advance() const { mj_step(model_.model(), model_.data()); }
+  /// Recomputes the kinematics (site positions, Jacobians) of the current state.
+  void refresh() const { mj_forward(model_.model(), model_.data()); }
+  double timestep() const { return model_.timestep(); }
+
+  /// M(q) and the bias force C qd + g (with passive forces, e.g. joint damping, in qfrc_passive).
+  void dynamics(Matrix<double, N, N>& Mq, JointVector& bias) const {
+    const mjModel* m = model_.model();
+    mjData* d = model_.data();
+    mj_forward(m, d);
+    double dense[kMaxDof * kMaxDof];
+    mj_fullM(m, dense, d->qM);
+    for (int i = 0; i < N; ++i) {
+      bias(i) = d->qfrc_bias[i];
+      for (int j = 0; j < N; ++j) {
+        Mq(i, j) = dense[i * m->nv + j];
+      }
+    }
+  }
+
+ private:
+  static constexpr int kMaxDof = 16;
+  const Model& model_;
+  Matrix<double, M, 3> P_;
+  int site_ = -1;
+};
+
+/// One logged instant of a MuJoCo run.
+template <class Controller>
+struct Sample {
+  double t;
+  typename Controller::MeasurementType measurement;
+  typename Controller::Reference reference;
+  typename Controller::Output output;
+  typename Controller::State controller_state;
+  Vector<double, Controller::N> tau;
+};
+
+struct RunSettings {
+  double duration = 10.0;  ///< simulated time [s]
+  int steps_per_tick = 1;  ///< MuJoCo steps per control period (period = steps_per_tick * timestep)
+  double log_period = 1e-3;  ///< observer period (a whole number of control periods)
+};
+
+/// Runs `controller` on the MuJoCo plant for s.duration from the plant's current state, with the
+/// actuator limits `torque_limit` applied to the command and the contact of `environment`.
+/// observer(sample) is called at t = 0 and every log_period, before the tick's step, with a Sample
+/// holding t, the measurement, the reference, the controller's output and state, and the applied
+/// torque. Throws SimulationDiverged when the state stops being finite.
+template <int N, int M, class Controller, class Environment, class Trajectory, class Observer>
+void run(const Plant<N, M>& plant, const Controller& controller, const Environment& environment,
+         const Trajectory& trajectory, const Vector<double, N>& torque_limit, const RunSettings& s,
+         Observer&& observer) {
+  const double period = s.steps_per_tick * plant.timestep();
+  SimulationSettings grid_settings;
+  grid_settings.step = period;
+  grid_settings.duration = s.duration;
+  grid_settings.log_period = s.log_period;
+  const detail::StepGrid grid = detail::make_grid(grid_settings);
+
+  typename Controller::MeasurementType m;
+  Vector<double, M> x;
+  Matrix<double, M, N> J;
+  auto measure = [&] {
+    m.q = plant.q();
+    m.qd = plant.qd();
+    plant.kinematics(x, J);
+    m.x = x;
+    m.fe = environment.force(x, J * m.qd);
+  };
+  measure();
+  typename Controller::State state = controller.initial_state(m);
+  for (std::int64_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) * period;
+    if (!m.q.allFinite() || !m.qd.allFinite()) {
+      throw SimulationDiverged(t, 0);
+    }
+    const typename Controller::Reference ref = trajectory.at(t);
+    const typename Controller::State before = state;
+    const auto out = step(controller, m, ref, state, period);
+    const Vector<double, N> tau = out.u.cwiseMax(-torque_limit).cwiseMin(torque_limit);
+    if (k % grid.log_every == 0 || k == grid.steps) {
+      observer(Sample<Controller>{t, m, ref, out, before, tau});
+    }
+    if (k == grid.steps) {
+      break;
+    }
+    plant.apply(tau, J, m.fe);
+    for (int j = 0; j < s.steps_per_tick; ++j) {
+      plant.advance();
+    }
+    plant.refresh();  // kinematics of the new state
+    measure();
+  }
+}
+
+}  // namespace ictl::mujoco
