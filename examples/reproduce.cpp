@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis_columns.hpp"
 #include "ictl/io/csv.hpp"
 #include "ictl/scenarios/impedance.hpp"
 #include "ictl/scenarios/stiffness.hpp"
@@ -93,12 +94,14 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   ictl::Vector<double, 2> thk{};
 
   ictl::scenarios::run(s, [&](const auto& loop, const auto& sig) {
-    auto& row = csv.begin_row();
-    loop.record(sig, row);
     const double V = loop.controller().lyapunov(sig.output, sig.controller_state,
                                                 loop.plant().dynamic_parameters(),
                                                 loop.plant().kinematic_parameters());
-    row.add("V", V);
+    auto& row = csv.begin_row();
+    loop.record(sig, row);
+    ictl_examples::add_impedance_columns(row, loop.controller(), sig.output, sig.controller_state,
+                                         loop.plant().dynamic_parameters(),
+                                         loop.plant().kinematic_parameters());
     csv.end_row();
 
     ++rows;
@@ -199,14 +202,10 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
     const auto& ctrl = loop.controller();
     const auto& env = loop.environment();
     const double V = ctrl.lyapunov(sig.measurement, sig.reference, sig.output, env);  // (29)
-    const Eigen::Vector3d xbar_star = ctrl.equilibrium(env, sig.reference.x);
     auto& row = csv.begin_row();
     loop.record(sig, row);
-    row.add("V", V);
-    // Desired force for "force error" ([SS] Figs. 2, 5): the contact force at the equilibrium (26)
-    // for the current x_d.
-    row.add("fd", env.force(sig.reference.x + xbar_star, Eigen::Vector3d::Zero()));
-    row.add("limit", s.T);
+    ictl_examples::add_stiffness_columns(row, ctrl, env, sig.measurement, sig.reference, sig.output,
+                                         s.T);
     csv.end_row();
 
     ++rows;

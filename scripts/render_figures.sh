@@ -56,4 +56,25 @@ fig stiffness_fig13.png stiffness_torques.gp stiffness_t3a_rotradi.csv "Test 3a,
 fig stiffness_fig14.png stiffness_errors.gp  stiffness_t3b_rotradi.csv "Test 3b, ROTRADI"
 fig stiffness_fig15.png stiffness_torques.gp stiffness_t3b_rotradi.csv "Test 3b, ROTRADI (T_2 = 125 N m)"
 
+# The same figures of the runs on MuJoCo (ictl_reproduce_mujoco), where they exist.
+if [[ -f "$results/impedance_t1_lissajous_mujoco.csv" ]]; then
+  m=impedance_t1_lissajous_mujoco.csv
+  fig impedance_fig01_mujoco.png impedance_fig01.gp     $m "Test 1 on MuJoCo"
+  fig impedance_fig02_mujoco.png xy_path.gp             $m "Test 1 on MuJoCo"
+  fig impedance_fig03_mujoco.png kinematic_estimates.gp $m "Test 1 on MuJoCo"
+  fig impedance_fig04_mujoco.png dynamic_estimates.gp   $m "Test 1 on MuJoCo"
+fi
+if [[ -f "$results/stiffness_t1_rotradi_mujoco.csv" ]]; then
+  m=stiffness_t1_rotradi_mujoco.csv
+  fig stiffness_fig01_mujoco.png stiffness_errors.gp  $m "Test 1, ROTRADI on MuJoCo"
+  fig stiffness_fig02_mujoco.png stiffness_force.gp   $m "Test 1, ROTRADI on MuJoCo"
+  fig stiffness_fig03_mujoco.png stiffness_torques.gp $m "Test 1, ROTRADI on MuJoCo"
+fi
+if [[ -f "$results/stiffness_t1_scara_mujoco.csv" ]]; then
+  m=stiffness_t1_scara_mujoco.csv
+  fig stiffness_fig04_mujoco.png stiffness_errors.gp  $m "Test 1, SCARA on MuJoCo"
+  fig stiffness_fig05_mujoco.png stiffness_force.gp   $m "Test 1, SCARA on MuJoCo"
+  fig stiffness_fig06_mujoco.png stiffness_torques.gp $m "Test 1, SCARA on MuJoCo" N
+fi
+
 echo "figures in $figures"

@@ -1,16 +1,22 @@
 #!/usr/bin/env bash
 # Regenerates every paper result: installs what is missing, builds in Release, runs all scenarios,
 # writes results/<scenario>.csv and results/figures/*.png at the repository root, prints a summary.
-# Extra arguments go to ictl_reproduce (e.g. --clip, --step 1e-5, a scenario name).
+# Extra arguments go to ictl_reproduce (e.g. --clip, --step 1e-5, a scenario name). With MuJoCo
+# installed (it is, from Debian, unless the install fails), the runs on MuJoCo are added.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev gnuplot-nox
+"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev gnuplot-nox libmujoco-dev libqhull-dev
 build="$root/build/release"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DICTL_BUILD_TESTS=OFF \
   -DICTL_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2 --target ictl_reproduce
 echo
 "$build/examples/ictl_reproduce" --out "$root/results" "$@"
+# The same controllers on MuJoCo, when MuJoCo is there (the target exists only then).
+if cmake --build "$build" -j2 --target ictl_reproduce_mujoco >/dev/null 2>&1; then
+  echo
+  "$build/examples/ictl_reproduce_mujoco" --out "$root/results"
+fi
 echo
 "$root/scripts/render_figures.sh" "$root/results"
 echo "CSV files in $root/results"

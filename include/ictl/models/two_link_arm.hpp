@@ -60,6 +60,17 @@ class TwoLinkArm {
     return Friction(JointVector(2.288, 0.175), JointVector(7.17, 1.734), JointVector(8.049, 1.734));
   }
 
+  /// Physical link data of the arm for engines that need bodies (MuJoCo, KDL): masses, lengths, COM
+  /// distances and inertias about the COM that give Table 1's theta_d1, theta_d3, theta_d4 and
+  /// theta_d5 exactly and theta_d2 = 0.083716; Table 1 is rounded, and no body model meets its
+  /// theta_d2 = 0.084 and theta_d5 = 1.825 together with l1 = 0.45 m and g = 9.81.
+  struct Bodies {
+    Scalar m1 = Scalar(23.902), m2 = Scalar(3.880), l1 = Scalar(0.45), l2 = Scalar(0.45);
+    Scalar lc1 = Scalar(0.0909965), lc2 = Scalar(0.0479471);
+    Scalar I1 = Scalar(1.265383), I2 = Scalar(0.0930802), g = Scalar(9.81);
+    DynParams theta_d() const { return dynamics_from_bodies(m1, m2, l1, lc1, lc2, I1, I2, g); }
+  };
+
   /// theta_d of [AI] Section 5 from link data: masses m, lengths l1, COM distances lc, inertias
   /// about the COM I, gravity g.
   static DynParams dynamics_from_bodies(Scalar m1, Scalar m2, Scalar l1, Scalar lc1, Scalar lc2,
