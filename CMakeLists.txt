@@ -46,6 +46,7 @@ include(CMakePackageConfigHelpers)
 set(ICTL_CMAKE_DIR "${CMAKE_INSTALL_DATADIR}/cmake/ictl")  # header-only: architecture independent
 install(TARGETS ictl EXPORT ictlTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models/mjcf DESTINATION ${CMAKE_INSTALL_DATADIR}/ictl)  # MuJoCo models
 install(EXPORT ictlTargets NAMESPACE ictl:: DESTINATION ${ICTL_CMAKE_DIR})
 configure_package_config_file(cmake/ictlConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake" INSTALL_DESTINATION ${ICTL_CMAKE_DIR})
@@ -73,11 +74,13 @@ add_library(ictl_warnings INTERFACE)
 target_compile_options(ictl_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${ICTL_WERROR}>:-Werror>)
 
+if(ICTL_BUILD_TESTS)
+  enable_testing()  # before the examples: two of them run as tests
+endif()
 if(ICTL_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(ICTL_BUILD_TESTS)
-  enable_testing()
   if(ICTL_EIGEN_NO_MALLOC)
     add_compile_definitions(EIGEN_RUNTIME_NO_MALLOC)
   endif()

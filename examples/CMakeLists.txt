@@ -13,3 +13,11 @@ if(mujoco_FOUND AND EXISTS /usr/include/libqhull_r)
 else()
   message(STATUS "ictl: MuJoCo not found, ictl_reproduce_mujoco skipped (apt-get install libmujoco-dev libqhull-dev)")
 endif()
+
+# The worked example of docs/bring_your_own_robot.md; run as a test so the tutorial cannot rot.
+add_executable(ictl_bring_your_own_robot bring_your_own_robot.cpp)
+target_link_libraries(ictl_bring_your_own_robot PRIVATE ictl::ictl ictl_warnings)
+if(ICTL_BUILD_TESTS)
+  add_test(NAME bring_your_own_robot COMMAND ictl_bring_your_own_robot)
+  add_test(NAME user_loop COMMAND ictl_user_loop)
+endif()
