@@ -22,7 +22,11 @@
 
 #include <cmath>
 
+#include <limits>
+
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/core/types.hpp"
@@ -93,6 +97,29 @@ struct AdaptiveImpedanceGains {
   Scalar lambda_a{};           ///< time constant of the acceleration filter [s]
 };
 
+/// Safety and adaptation options of the adaptive impedance law; the defaults change nothing of the
+/// law as published (infinite limits and boxes).
+template <typename Scalar, int N, int R, int P>
+struct AdaptiveImpedanceOptions {
+  /// |u_i| <= torque_limit_i always (the safe commands too). Infinite: no clipping in the law.
+  Vector<Scalar, N> torque_limit =
+      Vector<Scalar, N>::Constant(std::numeric_limits<Scalar>::infinity());
+  /// Readings beyond these are faults (docs/reliability.md).
+  MeasurementBounds<Scalar> bounds{};
+  /// J^ counts as near singular when its conditioning |det J^| / ||J^||_F^2 (about sigma_min /
+  /// sigma_max near a singularity) falls below this; the inverse in (16) is then damped.
+  Scalar singularity = Scalar(0.01);
+  /// Box of the estimates (parameter projection): they are held inside it. Infinite: no projection.
+  Vector<Scalar, P> theta_d_min =
+      Vector<Scalar, P>::Constant(-std::numeric_limits<Scalar>::infinity());
+  Vector<Scalar, P> theta_d_max =
+      Vector<Scalar, P>::Constant(std::numeric_limits<Scalar>::infinity());
+  Vector<Scalar, R> theta_k_min =
+      Vector<Scalar, R>::Constant(-std::numeric_limits<Scalar>::infinity());
+  Vector<Scalar, R> theta_k_max =
+      Vector<Scalar, R>::Constant(std::numeric_limits<Scalar>::infinity());
+};
+
 /// The adaptive impedance controller of [AI], for any model providing the parameterised kinematics,
 /// dynamics and regressors of Properties 1, 3 and 4 (see ictl::TwoLinkArm).
 template <class Model, class Potential = PdPotential<typename Model::Scalar, Model::kTaskDim>>
@@ -117,6 +144,7 @@ class AdaptiveImpedanceController {
   static constexpr int kStateSize = State::kSize;
 
   using Gains = AdaptiveImpedanceGains<Scalar, M, R, P>;
+  using Options = AdaptiveImpedanceOptions<Scalar, N, R, P>;
 
   /// Everything one evaluation produces; `state_dot` is d/dt of the controller state.
   struct Output {
@@ -133,17 +161,20 @@ class AdaptiveImpedanceController {
   /// \param theta_d0  theta_d^(0); M0^ is the model's inertia at it and must be positive definite
   /// \param theta_k0  theta_k^(0)
   /// \param acceleration where qdd comes from: the filter of [AI] Section 5, or the measurement
+  /// \param options   torque limits, fault bounds, singularity threshold, boxes of the estimates
   /// \throws std::invalid_argument naming the violated condition: positive definite diagonal gains,
   ///         (12) b_di >= sqrt(4 k_di m_di), (20) min k_Di > max m_di, M0^ > 0, lambda, lambda_a >
   ///         0.
   AdaptiveImpedanceController(const Potential& potential, const Gains& gains,
                               const DynParams& theta_d0, const KinParams& theta_k0,
-                              AccelerationSource acceleration = AccelerationSource::filtered)
+                              AccelerationSource acceleration = AccelerationSource::filtered,
+                              const Options& options = Options())
       : potential_(potential),
         gains_(gains),
         theta_d0_(theta_d0),
         theta_k0_(theta_k0),
-        acceleration_(acceleration) {
+        acceleration_(acceleration),
+        options_(options) {
     validate();
     inv_M_d_ = gains_.M_d.cwiseInverse();
   }
@@ -153,6 +184,7 @@ class AdaptiveImpedanceController {
   const DynParams& initial_dynamic_estimate() const { return theta_d0_; }
   const KinParams& initial_kinematic_estimate() const { return theta_k0_; }
   AccelerationSource acceleration_source() const { return acceleration_; }
+  const Options& options() const { return options_; }
 
   /// Controller state at the first tick: initial estimates, filters at rest on the first
   /// measurement (z(0) = 0, W_k(0) = 0, x_fe(0) = 0, alpha(0) = 0).
@@ -165,12 +197,25 @@ class AdaptiveImpedanceController {
     return s;
   }
 
-  /// The law and the derivative of its state, in one pass. Never throws, never allocates.
+  /// The law and the derivative of its state, in one pass. Never throws, never allocates, and
+  /// returns a finite command within the torque limits whatever the inputs (docs/reliability.md).
   Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
     Output out;
+    const MeasurementBounds<Scalar>& b = options_.bounds;
+    if (!detail::within(m.q, b.q) || !s.allFinite()) {
+      out.status = !s.allFinite() ? ControlStatus::non_finite : ControlStatus::invalid_measurement;
+      return out;  // nothing can be evaluated: zero torque, state frozen
+    }
     const typename Model::Trig trig = Model::trig(m.q);
-    const KinParams thk = s.theta_k_hat();
-    const DynParams thd = s.theta_d_hat();
+    const KinParams thk =
+        s.theta_k_hat().cwiseMax(options_.theta_k_min).cwiseMin(options_.theta_k_max);
+    const DynParams thd =
+        s.theta_d_hat().cwiseMax(options_.theta_d_min).cwiseMin(options_.theta_d_max);
+    const bool measured = acceleration_ == AccelerationSource::measured;
+    if (!detail::within(m.qd, b.qd) || !detail::within(m.x, b.x) || !detail::within(m.fe, b.fe) ||
+        (measured && !detail::within(m.qdd, b.qdd))) {
+      return hold(ControlStatus::invalid_measurement, trig, thd, out);
+    }
 
     // Impedance filter (11): M_d xdd_fe + B_d xd_fe + K_d x_fe = f_e.
     const TaskVector x_fe = s.x_fe();
@@ -189,34 +234,35 @@ class AdaptiveImpedanceController {
                                                gains_.K_D.cwiseProduct(out.zeta));  // (19)
 
     const JointVector v_a = s.v_a();
-    out.qdd_used = acceleration_ == AccelerationSource::filtered
-                       ? JointVector((m.qd - v_a) / gains_.lambda_a)
-                       : m.qdd;
+    out.qdd_used = measured ? m.qdd : JointVector((m.qd - v_a) / gains_.lambda_a);
 
-    // Adaptation laws (17)-(18).
+    // Adaptation laws (17)-(18), projected onto the box of the estimates.
     const Matrix<Scalar, M, N> JM0_inv = Jh * M0_inv;
     const Matrix<Scalar, M, P> Phi_d = JM0_inv * Model::dynamic_regressor(trig, m.qd, out.qdd_used);
     const Matrix<Scalar, M, R> Phi_e = JM0_inv * Model::contact_regressor(trig, m.fe);
     const TaskVector weighted = gains_.M_d.cwiseProduct(out.xi + out.zeta);
     const typename State::WkMatrix Wk = s.W_k();
     const TaskVector z = gains_.lambda * (m.x - s.w());  // (5) from measured position
-    const DynParams thd_dot = gains_.Gamma_d.cwiseProduct(Phi_d.transpose() * weighted);
-    const KinParams thk_dot = gains_.Gamma_k.cwiseProduct(
-        Phi_e.transpose() * weighted - Wk.transpose() * gains_.Lambda_k.cwiseProduct(Wk * thk - z));
+    const DynParams thd_dot =
+        project(DynParams(s.theta_d_hat()),
+                DynParams(gains_.Gamma_d.cwiseProduct(Phi_d.transpose() * weighted)),
+                options_.theta_d_min, options_.theta_d_max);
+    const KinParams thk_dot =
+        project(KinParams(s.theta_k_hat()),
+                KinParams(gains_.Gamma_k.cwiseProduct(
+                    Phi_e.transpose() * weighted -
+                    Wk.transpose() * gains_.Lambda_k.cwiseProduct(Wk * thk - z))),
+                options_.theta_k_min, options_.theta_k_max);
 
     // d/dt(J^) qd, total derivative (see the header comment).
     const Matrix<Scalar, M, R> Yk = Model::kinematic_regressor(trig, m.qd);
     const TaskVector Jhdot_qd = Model::jacobian_dot_qdot(trig, m.qd, thk) + Yk * thk_dot;
 
-    // (16) with delta_M of (25).
-    const Eigen::PartialPivLU<Matrix<Scalar, M, N>> Jh_lu(Jh);
-    const Scalar det = Jh_lu.determinant();
-    if (!(std::abs(det) > kSingularDeterminant * thk.prod())) {
-      return fault(ControlStatus::singular_jacobian, out);
-    }
+    // (16) with delta_M of (25); J^-1 damped near a singularity.
     const JointMatrix Mh = Model::inertia(trig, thd);
-    out.u = M0 * Jh_lu.solve(a - Jhdot_qd) + Model::coriolis(trig, m.qd, thd) +
-            Model::gravity(trig, thd) + Jh.transpose() * m.fe + (Mh - M0) * out.qdd_used;
+    out.u = M0 * inverse_times(Jh, TaskVector(a - Jhdot_qd), out.status) +
+            Model::coriolis(trig, m.qd, thd) + Model::gravity(trig, thd) + Jh.transpose() * m.fe +
+            (Mh - M0) * out.qdd_used;
 
     State& d = out.state_dot;
     d.theta_d_hat() = thd_dot;
@@ -226,12 +272,13 @@ class AdaptiveImpedanceController {
     d.w() = z;  // d/dt w = lambda (x - w)
     d.W_k() = gains_.lambda * (Yk - Wk);
     d.v_a() = out.qdd_used;  // d/dt v = (qd - v)/lambda_a = alpha
-    if (acceleration_ == AccelerationSource::measured) {
+    if (measured) {
       d.v_a().setZero();
     }
     if (!out.u.allFinite() || !d.allFinite()) {
-      return fault(ControlStatus::non_finite, out);
+      return hold(ControlStatus::non_finite, trig, thd, out);
     }
+    out.u = out.u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
     return out;
   }
 
@@ -268,15 +315,61 @@ class AdaptiveImpedanceController {
   }
 
  private:
-  // |det J^| below this fraction of prod(theta_k^) (for the 2-link arm, |sin q2|) is treated as
-  // singular.
-  static constexpr Scalar kSingularDeterminant = Scalar(1e-9);
-
-  static Output fault(ControlStatus status, Output& out) {
-    out.u.setZero();
+  // The safe command when the law cannot be trusted: gravity compensation with the current
+  // estimates (clipped to the limits), or zero torque if even that is not finite; the state frozen.
+  Output hold(ControlStatus status, const typename Model::Trig& trig, const DynParams& thd,
+              Output& out) const {
+    out.u = Model::gravity(trig, thd);
+    if (!out.u.allFinite()) {
+      out.u.setZero();
+    }
+    out.u = out.u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
     out.state_dot.setZero();
     out.status = status;
     return out;
+  }
+
+  // Projection: a rate that would push an estimate out of its box is zeroed at the face.
+  template <class V>
+  static V project(const V& theta, V rate, const V& lo, const V& hi) {
+    for (int i = 0; i < rate.size(); ++i) {
+      if ((theta(i) <= lo(i) && rate(i) < 0) || (theta(i) >= hi(i) && rate(i) > 0)) {
+        rate(i) = 0;
+      }
+    }
+    return rate;
+  }
+
+  // J^-1 v, or below the conditioning threshold eps the damped least-squares solution
+  // (J^T J + mu^2 I)^-1 J^T v with mu^2 = (1 - (c/eps)^2) (eps ||J||_F)^2, continuous at c = eps.
+  JointVector inverse_times(const JacobianType& J, const TaskVector& v,
+                            ControlStatus& status) const {
+    const Scalar F = J.squaredNorm();
+    const Scalar c = conditioning(J, F);
+    const Scalar eps = options_.singularity;
+    if (c >= eps) {
+      return J.partialPivLu().solve(v);
+    }
+    status = ControlStatus::singular_jacobian;
+    const Scalar ratio = c / eps;
+    const Scalar mu2 = (Scalar(1) - ratio * ratio) * eps * eps * F;
+    const JointMatrix A = J.transpose() * J + mu2 * JointMatrix::Identity();
+    return A.ldlt().solve(J.transpose() * v);
+  }
+
+  // |det J| / ||J||_F^2 for 2 x 2 (sigma1 sigma2 / (sigma1^2 + sigma2^2)); sigma_min / sigma_max
+  // from the singular values otherwise.
+  static Scalar conditioning(const JacobianType& J, Scalar F) {
+    if (!(F > 0)) {
+      return Scalar(0);
+    }
+    if constexpr (N == 2) {
+      return std::abs(J.determinant()) / F;
+    } else {
+      const Eigen::JacobiSVD<JacobianType> svd(J);
+      const auto sv = svd.singularValues();
+      return sv(N - 1) / sv(0);
+    }
   }
 
   void validate() const {
@@ -305,6 +398,38 @@ class AdaptiveImpedanceController {
                    " <= max m_d = ", md_max);
     }
     Model::validate(theta_k0_, theta_d0_, where, "theta_k^(0)", "theta_d^(0)");
+    const Options& o = options_;
+    for (int i = 0; i < N; ++i) {
+      if (std::isnan(o.torque_limit(i)) || !(o.torque_limit(i) > 0)) {
+        detail::fail(where, ": torque_limit[", i + 1, "] = ", o.torque_limit(i),
+                     " must be > 0 (infinity for none)");
+      }
+    }
+    detail::require_positive(where, "bounds.q", o.bounds.q);
+    detail::require_positive(where, "bounds.qd", o.bounds.qd);
+    detail::require_positive(where, "bounds.qdd", o.bounds.qdd);
+    detail::require_positive(where, "bounds.x", o.bounds.x);
+    detail::require_positive(where, "bounds.fe", o.bounds.fe);
+    if (!(o.singularity > 0 && o.singularity < Scalar(0.5))) {
+      detail::fail(where, ": singularity = ", o.singularity, " must lie in (0, 0.5)");
+    }
+    check_box(where, "theta_d", o.theta_d_min, o.theta_d_max, theta_d0_);
+    check_box(where, "theta_k", o.theta_k_min, o.theta_k_max, theta_k0_);
+  }
+
+  template <class V>
+  static void check_box(const char* where, const char* name, const V& lo, const V& hi,
+                        const V& initial) {
+    for (int i = 0; i < lo.size(); ++i) {
+      if (std::isnan(lo(i)) || std::isnan(hi(i)) || !(lo(i) <= hi(i))) {
+        detail::fail(where, ": ", name, "_min[", i + 1, "] = ", lo(i), " must be <= ", name,
+                     "_max[", i + 1, "] = ", hi(i));
+      }
+      if (!(initial(i) >= lo(i) && initial(i) <= hi(i))) {
+        detail::fail(where, ": ", name, "^(0)[", i + 1, "] = ", initial(i),
+                     " lies outside its box [", lo(i), ", ", hi(i), "]");
+      }
+    }
   }
 
   Potential potential_;
@@ -312,6 +437,7 @@ class AdaptiveImpedanceController {
   DynParams theta_d0_;
   KinParams theta_k0_;
   AccelerationSource acceleration_;
+  Options options_;
   TaskVector inv_M_d_;
 };
 

@@ -1,6 +1,8 @@
 // Fixed-size vocabulary shared by models, controllers, environments and the simulator.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace ictl {
@@ -30,7 +32,36 @@ struct TaskReference {
   Vector<Scalar, M> xdd = Vector<Scalar, M>::Zero();
 };
 
-/// Outcome of one control evaluation. Anything but `ok` means the command is the safe fallback.
-enum class ControlStatus { ok, singular_jacobian, non_finite };
+/// Outcome of one control evaluation (the policy is in docs/reliability.md):
+enum class ControlStatus {
+  ok,                 ///< the law as written
+  singular_jacobian,  ///< J^ near singular: the law with a damped inverse; the state still advances
+  invalid_measurement,  ///< a non-finite or absurd reading: safe command, the state frozen
+  non_finite            ///< the law produced a non-finite value: safe command, the state frozen
+};
+
+/// Readings beyond these magnitudes are treated as sensor faults, like NaN and Inf.
+template <typename Scalar>
+struct MeasurementBounds {
+  Scalar q = Scalar(1e3);    ///< |q_i| [rad or m]
+  Scalar qd = Scalar(1e3);   ///< |qd_i| [rad/s or m/s]
+  Scalar qdd = Scalar(1e6);  ///< |qdd_i| [rad/s^2 or m/s^2], where the law reads qdd
+  Scalar x = Scalar(1e3);    ///< |x_j| [m]
+  Scalar fe = Scalar(1e6);   ///< |f_ej| [N]
+};
+
+namespace detail {
+
+template <typename Derived, typename Scalar>
+bool within(const Eigen::MatrixBase<Derived>& v, Scalar bound) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!(std::abs(v(i)) <= bound)) {  // false for NaN too
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace detail
 
 }  // namespace ictl
