@@ -102,6 +102,7 @@ TEST(SaturatingStiffness, TheTwoFormsAreTheirEquations) {
   const auto sD = sd(MD);
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(-1, 1);
+  int clipped = 0;
   for (int k = 0; k < 1000; ++k) {
     Law<ictl::Rotradi<>>::MeasurementType m;
     m.q = 3 * Vec3(u(gen), u(gen), u(gen));
@@ -119,9 +120,20 @@ TEST(SaturatingStiffness, TheTwoFormsAreTheirEquations) {
           -(sP[j](kp * xbar(j) + kd * xd(j)) - sP[j](kp * xbar(j))) - sP[j](kp * xbar(j));  // (23)
     }
     const Vec3 g = r.gravity(t);
-    EXPECT_LT((spsd.evaluate(m, ref, {}).u - (r.jacobian(t).transpose() * ux20 + g)).norm(), 1e-12);
-    EXPECT_LT((spd.evaluate(m, ref, {}).u - (r.jacobian(t).transpose() * ux23 + g)).norm(), 1e-12);
+    // (7), then |u_i| <= T_i: the paper's gains meet (22) only in the Remark 2 reading, so on some
+    // of these random states the law as written asks for more than T_i and the controller clips.
+    const Vec3 u20 = r.jacobian(t).transpose() * ux20 + g,
+               u23 = r.jacobian(t).transpose() * ux23 + g;
+    clipped +=
+        (u20.cwiseAbs().array() > T.array()).any() + (u23.cwiseAbs().array() > T.array()).any();
+    EXPECT_LT((spsd.evaluate(m, ref, {}).u - u20.cwiseMax(-T).cwiseMin(T)).norm(), 1e-12);
+    EXPECT_LT((spd.evaluate(m, ref, {}).u - u23.cwiseMax(-T).cwiseMin(T)).norm(), 1e-12);
   }
+  std::printf(
+      "paper gains (Remark 2 reading): %d of 2000 random evaluations exceed a limit before "
+      "clipping\n",
+      clipped);
+  EXPECT_GT(clipped, 0);  // Remark 2 is not a guarantee: the clip is what keeps |u_i| <= T_i
 }
 
 TEST(SaturatingStiffness, DesignCheckGivesThePapersNumbers) {

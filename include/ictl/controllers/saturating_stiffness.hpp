@@ -107,6 +107,8 @@ class SaturatingStiffnessController {
     TaskVector K_D;  ///< diagonal of K_D [N s/m]
     JointVector T;   ///< actuator limits T_i of (2) [N m or N]
     DesignRule rule = DesignRule::sufficient;
+    /// Readings beyond these are faults (docs/reliability.md).
+    MeasurementBounds<Scalar> bounds{};
   };
 
   struct Output {
@@ -126,6 +128,9 @@ class SaturatingStiffnessController {
     detail::require_positive_diagonal(where, "K_P", gains.K_P);
     detail::require_positive_diagonal(where, "K_D", gains.K_D);
     detail::require_positive_diagonal(where, "T", gains.T);
+    detail::require_positive(where, "bounds.q", gains.bounds.q);
+    detail::require_positive(where, "bounds.qd", gains.bounds.qd);
+    detail::require_positive(where, "bounds.x", gains.bounds.x);
     const JointVector B_g = model.gravity_bound();
     const JointVector B_J = model.jacobian_bound();
     for (int i = 0; i < N; ++i) {
@@ -156,10 +161,22 @@ class SaturatingStiffnessController {
 
   State initial_state(const MeasurementType& /*m*/) const { return State(); }
 
+  /// The law. Never throws, never allocates; the command is finite and |u_i| <= T_i whatever the
+  /// inputs: by the design's bound when it holds, and by clipping to T_i otherwise (Remark 2).
   Output evaluate(const MeasurementType& m, const Reference& ref,
                   const State& /*s*/) const noexcept {
     Output out;
+    const MeasurementBounds<Scalar>& b = gains_.bounds;
+    if (!detail::within(m.q, b.q)) {
+      out.status = ControlStatus::invalid_measurement;
+      return out;  // zero torque: not even gravity can be compensated without q
+    }
     const typename Model::Trig trig = Model::trig(m.q);
+    if (!detail::within(m.qd, b.qd) || !detail::within(m.x, b.x) || !detail::within(ref.x, b.x)) {
+      out.u = clip(model_.gravity(trig));  // hold against gravity
+      out.status = ControlStatus::invalid_measurement;
+      return out;
+    }
     const Matrix<Scalar, M, N> J = model_.jacobian(trig);
     const TaskVector xd = J * m.qd;
     out.xbar = m.x - ref.x;
@@ -173,7 +190,7 @@ class SaturatingStiffnessController {
         out.u_x(j) = -s_P_[j](kx(j) + gains_.K_D(j) * xd(j));
       }
     }
-    out.u = J.transpose() * out.u_x + model_.gravity(trig);  // (7) with J^T g_x = g
+    out.u = clip(J.transpose() * out.u_x + model_.gravity(trig));  // (7) with J^T g_x = g
     if (!out.u.allFinite()) {
       out.u.setZero();
       out.status = ControlStatus::non_finite;
@@ -247,6 +264,9 @@ class SaturatingStiffnessController {
   }
 
  private:
+  // |u_i| <= T_i: a no-op where the design's bound holds, the guarantee where it does not.
+  JointVector clip(const JointVector& u) const { return u.cwiseMax(-gains_.T).cwiseMin(gains_.T); }
+
   template <class Sat>
   static TaskVector bounds(const std::array<Sat, M>& s) {
     TaskVector b;

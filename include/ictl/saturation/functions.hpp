@@ -27,7 +27,13 @@ class HardSaturation {
   static constexpr Scalar derivative_bound() { return Scalar(1); }
   static constexpr bool strictly_increasing() { return false; }
 
-  Scalar operator()(Scalar s) const { return s > M_ ? M_ : (s < -M_ ? -M_ : s); }
+  /// NaN gives 0: a saturation never passes a non-finite value on.
+  Scalar operator()(Scalar s) const {
+    if (std::isnan(s)) {
+      return Scalar(0);
+    }
+    return s > M_ ? M_ : (s < -M_ ? -M_ : s);
+  }
   /// Upper-right derivative: 1 on [-M, M), 0 elsewhere.
   Scalar derivative(Scalar s) const { return (s >= -M_ && s < M_) ? Scalar(1) : Scalar(0); }
   /// integral_0^s sigma(r) dr.
@@ -53,7 +59,11 @@ class TanhSaturation {
   static constexpr Scalar derivative_bound() { return Scalar(1); }
   static constexpr bool strictly_increasing() { return true; }
 
+  /// NaN gives 0: a saturation never passes a non-finite value on.
   Scalar operator()(Scalar s) const {
+    if (std::isnan(s)) {
+      return Scalar(0);
+    }
     // Below 1e-8 M, tanh(s/M) = s/M to double precision; returning s keeps tiny (even denormal)
     // arguments from underflowing to 0 in s / M.
     return std::abs(s) < Scalar(1e-8) * M_ ? s : M_ * detail::tanh(s / M_);
@@ -91,10 +101,14 @@ class LinearTanhSaturation {
   static constexpr Scalar derivative_bound() { return Scalar(1); }
   static constexpr bool strictly_increasing() { return true; }
 
+  /// NaN gives 0: a saturation never passes a non-finite value on.
   Scalar operator()(Scalar s) const {
     const Scalar a = std::abs(s);
     if (a <= L_) {
       return s;
+    }
+    if (std::isnan(s)) {
+      return Scalar(0);
     }
     return std::copysign(L_ + w_ * detail::tanh((a - L_) * inv_w_), s);
   }
