@@ -94,7 +94,9 @@ int main(int argc, char** argv) try {
   auto t1 = ictl::scenarios::impedance_t1_lissajous();
   t1.coulomb_friction = false;                                       // as the MJCF model
   t1.plant_dynamics = ictl::TwoLinkArm<double>::Bodies().theta_d();  // the MJCF model's bodies
-  if (o.duration) t1.duration = *o.duration;
+  if (o.duration) {
+    t1.duration = *o.duration;
+  }
   run_on_mujoco(t1, o, "two_link_arm.xml", xz, [](auto& row, const auto& loop, const auto& sample) {
     ictl_examples::add_impedance_columns(row, loop.controller(), sample.output,
                                          sample.controller_state, loop.plant().dynamic_parameters(),
@@ -103,7 +105,9 @@ int main(int argc, char** argv) try {
 
   for (auto s : {ictl::scenarios::stiffness_t1_scara(), ictl::scenarios::stiffness_t1_rotradi()}) {
     s.coulomb_friction = false;
-    if (o.duration) s.duration = *o.duration;
+    if (o.duration) {
+      s.duration = *o.duration;
+    }
     const char* file =
         s.robot == ictl::scenarios::StiffnessScenario::Robot::scara ? "scara.xml" : "rotradi.xml";
     run_on_mujoco(s, o, file, Eigen::Matrix3d::Identity(),

@@ -213,7 +213,8 @@ class AdaptiveImpedanceController {
         s.theta_d_hat().cwiseMax(options_.theta_d_min).cwiseMin(options_.theta_d_max);
     const bool measured = acceleration_ == AccelerationSource::measured;
     if (!detail::within(m.qd, b.qd) || !detail::within(m.x, b.x) || !detail::within(m.fe, b.fe) ||
-        (measured && !detail::within(m.qdd, b.qdd))) {
+        (measured && !detail::within(m.qdd, b.qdd)) || !detail::within(ref.x, b.x) ||
+        !detail::within(ref.xd, b.qd) || !detail::within(ref.xdd, b.qdd)) {
       return hold(ControlStatus::invalid_measurement, trig, thd, out);
     }
 
@@ -280,6 +281,14 @@ class AdaptiveImpedanceController {
     }
     out.u = out.u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
     return out;
+  }
+
+  /// Projects a state onto the box of the estimates (a no-op with the default, infinite box). The
+  /// integrators call it after each step (ictl::step, ictl::simulate through ClosedLoop), so the
+  /// estimates stay inside their box exactly, not only up to one step's overshoot.
+  void constrain(State& s) const noexcept {
+    s.theta_d_hat() = s.theta_d_hat().cwiseMax(options_.theta_d_min).cwiseMin(options_.theta_d_max);
+    s.theta_k_hat() = s.theta_k_hat().cwiseMax(options_.theta_k_min).cwiseMin(options_.theta_k_max);
   }
 
   /// The commanded torque alone.

@@ -4,7 +4,19 @@
 // evaluate(), so the loop runs the same law the simulator integrates.
 #pragma once
 
+#include <type_traits>
+#include <utility>
+
 namespace ictl {
+
+namespace detail {
+template <class C, class S, class = void>
+struct has_constrain : std::false_type {};
+template <class C, class S>
+struct has_constrain<C, S,
+                     std::void_t<decltype(std::declval<const C&>().constrain(std::declval<S&>()))>>
+    : std::true_type {};
+}  // namespace detail
 
 /// \param controller  any controller with evaluate(measurement, reference, state)
 /// \param measurement this tick's sensor readings
@@ -20,6 +32,9 @@ typename Controller::Output step(const Controller& controller,
                                  typename Controller::Scalar dt) noexcept {
   typename Controller::Output out = controller.evaluate(measurement, reference, state);
   state += dt * out.state_dot;
+  if constexpr (detail::has_constrain<Controller, typename Controller::State>::value) {
+    controller.constrain(state);  // e.g. the box of the estimates
+  }
   return out;
 }
 

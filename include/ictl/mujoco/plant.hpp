@@ -123,7 +123,8 @@ class Plant {
   void kinematics(TaskVector& x, Jacobian& J) const {
     const mjModel* m = model_.model();
     mjData* d = model_.data();
-    const Vector<double, 3> p = Eigen::Map<const Vector<double, 3>>(d->site_xpos + 3 * site_);
+    const Vector<double, 3> p =
+        Eigen::Map<const Vector<double, 3>>(d->site_xpos + std::ptrdiff_t{3} * site_);
     x = P_ * p;
     double jacp[3 * kMaxDof];
     mj_jacSite(m, d, jacp, nullptr, site_);

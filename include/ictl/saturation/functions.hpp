@@ -36,9 +36,12 @@ class HardSaturation {
   }
   /// Upper-right derivative: 1 on [-M, M), 0 elsewhere.
   Scalar derivative(Scalar s) const { return (s >= -M_ && s < M_) ? Scalar(1) : Scalar(0); }
-  /// integral_0^s sigma(r) dr.
+  /// integral_0^s sigma(r) dr (0 for NaN).
   Scalar integral(Scalar s) const {
     const Scalar a = std::abs(s);
+    if (std::isnan(s)) {
+      return Scalar(0);
+    }
     return a <= M_ ? Scalar(0.5) * s * s : M_ * a - Scalar(0.5) * M_ * M_;
   }
 
@@ -69,10 +72,15 @@ class TanhSaturation {
     return std::abs(s) < Scalar(1e-8) * M_ ? s : M_ * detail::tanh(s / M_);
   }
   Scalar derivative(Scalar s) const {
+    if (std::isnan(s)) {
+      return Scalar(0);
+    }
     const Scalar t = std::tanh(s / M_);
     return Scalar(1) - t * t;
   }
-  Scalar integral(Scalar s) const { return M_ * M_ * detail::log_cosh(s / M_); }
+  Scalar integral(Scalar s) const {
+    return std::isnan(s) ? Scalar(0) : M_ * M_ * detail::log_cosh(s / M_);
+  }
   /// sigma^-1(y) for |y| < M.
   Scalar inverse(Scalar y) const { return M_ * std::atanh(y / M_); }
 
@@ -117,6 +125,9 @@ class LinearTanhSaturation {
     if (a <= L_) {
       return Scalar(1);
     }
+    if (std::isnan(s)) {
+      return Scalar(0);
+    }
     const Scalar t = std::tanh((a - L_) / (M_ - L_));
     return Scalar(1) - t * t;
   }
@@ -124,6 +135,9 @@ class LinearTanhSaturation {
     const Scalar a = std::abs(s);
     if (a <= L_) {
       return Scalar(0.5) * s * s;
+    }
+    if (std::isnan(s)) {
+      return Scalar(0);
     }
     const Scalar w = M_ - L_;
     return Scalar(0.5) * L_ * L_ + L_ * (a - L_) + w * w * detail::log_cosh((a - L_) / w);

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <limits>
+#include <string>
 
 #include <Eigen/LU>
 
+#include "ictl/controllers/fixed_period.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/io/record.hpp"
@@ -81,6 +83,28 @@ class ClosedLoop {
   const Environment& environment() const { return environment_; }
   const Trajectory& trajectory() const { return trajectory_; }
   const Options& options() const { return options_; }
+
+  /// Name of component i of the packed state, for error messages: q1.., dq1.., then the
+  /// controller's state.
+  std::string state_name(int i) const {
+    if (i < N) {
+      return "q" + std::to_string(i + 1);
+    }
+    if (i < 2 * N) {
+      return "dq" + std::to_string(i - N + 1);
+    }
+    return "controller state " + std::to_string(i - 2 * N);
+  }
+
+  /// Applies the controller's constraint on its state (if it has one) to the packed state; simulate
+  /// calls it after every step.
+  void constrain(State& X) const {
+    if constexpr (detail::has_constrain<Controller, ControllerState>::value) {
+      ControllerState c = X.template tail<NC>();
+      controller_.constrain(c);
+      X.template tail<NC>() = c;
+    }
+  }
 
   /// Packed state at t = 0 from the plant's initial joint state; the controller starts from its
   /// own initial state for the first measurement.

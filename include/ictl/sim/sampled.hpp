@@ -49,13 +49,7 @@ typename Loop::State simulate_sampled(const Loop& loop, const typename Loop::Sta
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * s.period;
     const JointVector q = X.template head<N>(), qd = X.template segment<N>(N);
-    if (!X.allFinite()) {
-      for (int i = 0; i < X.size(); ++i) {
-        if (!std::isfinite(X(i))) {
-          throw SimulationDiverged(t, i);
-        }
-      }
-    }
+    detail::check_state(loop, X, t, grid_settings.divergence_bound);
     const auto out =
         step(loop.controller(), loop.measure(q, qd), loop.trajectory().at(t), c, s.period);
     const JointVector tau = loop.saturate(out.u);

@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
 
 #include "ictl/core/validate.hpp"
 #include "ictl/sim/rk4.hpp"
@@ -16,24 +19,33 @@ struct SimulationSettings {
   double step = 1e-4;        ///< integration step h [s]
   double duration = 10.0;    ///< simulated time [s]
   double log_period = 1e-3;  ///< observer called every log_period, or every step if h > log_period
+  double divergence_bound = 1e8;  ///< a state component beyond this magnitude counts as diverged
 };
 
-/// Thrown when the integrated state stops being finite.
+/// Thrown when the integrated state stops being finite or grows beyond the divergence bound.
 class SimulationDiverged : public std::runtime_error {
  public:
-  SimulationDiverged(double t, int index)
-      : std::runtime_error(message(t, index)), time_(t), index_(index) {}
+  SimulationDiverged(double t, int index, const std::string& name = "", double value = NAN)
+      : std::runtime_error(message(t, index, name, value)), time_(t), index_(index), name_(name) {}
   double time() const { return time_; }
   int index() const { return index_; }
+  const std::string& variable() const { return name_; }
 
  private:
-  static std::string message(double t, int index) {
+  static std::string message(double t, int index, const std::string& name, double value) {
     std::ostringstream os;
-    os << "ictl::simulate: state component " << index << " is not finite at t = " << t << " s";
+    os << "ictl::simulate: the state diverged at t = " << t << " s: ";
+    if (!name.empty()) {
+      os << name << " (component " << index << ")";
+    } else {
+      os << "component " << index;
+    }
+    os << " = " << value;
     return os.str();
   }
   double time_;
   int index_;
+  std::string name_;
 };
 
 namespace detail {
@@ -48,6 +60,7 @@ inline StepGrid make_grid(const SimulationSettings& s) {
   require_positive(where, "step", s.step);
   require_non_negative(where, "duration", s.duration);
   require_positive(where, "log_period", s.log_period);
+  require_positive(where, "divergence_bound", s.divergence_bound);
   StepGrid g;
   const double n = s.duration / s.step;
   g.steps = std::llround(n);
@@ -62,6 +75,35 @@ inline StepGrid make_grid(const SimulationSettings& s) {
     }
   }
   return g;
+}
+
+template <class System, class = void>
+struct has_state_name : std::false_type {};
+template <class System>
+struct has_state_name<System, std::void_t<decltype(std::declval<const System&>().state_name(0))>>
+    : std::true_type {};
+
+template <class System, class State, class = void>
+struct has_state_constraint : std::false_type {};
+template <class System, class State>
+struct has_state_constraint<
+    System, State,
+    std::void_t<decltype(std::declval<const System&>().constrain(std::declval<State&>()))>>
+    : std::true_type {};
+
+/// Throws SimulationDiverged if a component of x is not finite or beyond bound; names it when the
+/// system can (ClosedLoop::state_name).
+template <class System, class State>
+void check_state(const System& system, const State& x, double t, double bound) {
+  for (int i = 0; i < x.size(); ++i) {
+    if (!(std::abs(x(i)) <= bound)) {
+      std::string name;
+      if constexpr (has_state_name<System>::value) {
+        name = system.state_name(i);
+      }
+      throw SimulationDiverged(t, i, name, x(i));
+    }
+  }
 }
 
 }  // namespace detail
@@ -79,11 +121,7 @@ State simulate(const System& system, const State& x0, const SimulationSettings& 
   State x = x0;
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * h;  // no accumulated rounding in t
-    for (int i = 0; i < x.size(); ++i) {
-      if (!std::isfinite(x(i))) {
-        throw SimulationDiverged(t, i);
-      }
-    }
+    detail::check_state(system, x, t, settings.divergence_bound);
     if (k % grid.log_every == 0 || k == grid.steps) {
       observer(t, x);
     }
@@ -91,6 +129,9 @@ State simulate(const System& system, const State& x0, const SimulationSettings& 
       break;
     }
     x = rk4_step(f, t, x, h);
+    if constexpr (detail::has_state_constraint<System, State>::value) {
+      system.constrain(x);  // e.g. the controller's box of its estimates
+    }
   }
   return x;
 }
