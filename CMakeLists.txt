@@ -15,7 +15,7 @@ option(ICTL_BUILD_TESTS "Build the GoogleTest suite" ${_ictl_top})
 option(ICTL_BUILD_EXAMPLES "Build the example and reproduction programs" ${_ictl_top})
 option(ICTL_BUILD_BENCHMARKS "Build the Google Benchmark programs (if benchmark is found)" ${_ictl_top})
 option(ICTL_WERROR "Treat compiler warnings as errors" OFF)
-option(ICTL_SANITIZE "The build runs under AddressSanitizer/UBSan (skips the allocation-counting tests, which replace malloc)" OFF)
+option(ICTL_SANITIZE "The build runs under AddressSanitizer/UBSan (the allocation counter then counts operator new only)" OFF)
 option(ICTL_EIGEN_NO_MALLOC "Build the tests with EIGEN_RUNTIME_NO_MALLOC (Eigen asserts on allocation in guarded scopes)" OFF)
 
 # The project's own programs build as strict C++17; users' projects only need cxx_std_17 (below).
@@ -30,6 +30,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+if(ICTL_SANITIZE)
+  # Every program of the project (tests, examples) runs under ASan + UBSan; any report is fatal.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # --- The library: headers only -----------------------------------------------------------------
 include(GNUInstallDirs)

@@ -20,4 +20,8 @@ target_link_libraries(ictl_bring_your_own_robot PRIVATE ictl::ictl ictl_warnings
 if(ICTL_BUILD_TESTS)
   add_test(NAME bring_your_own_robot COMMAND ictl_bring_your_own_robot)
   add_test(NAME user_loop COMMAND ictl_user_loop)
+  add_test(NAME diverging_run_fails_cleanly
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:ictl_reproduce>
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/diverging_run
+                   -P ${PROJECT_SOURCE_DIR}/tests/cli/diverging_run.cmake)
 endif()

@@ -89,7 +89,7 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   const double tail_start = s.duration - 1.0;  // summary window: the last second
   double xi_tail = 0, xt_tail = 0, u_peak1 = 0, u_peak2 = 0, tau_peak1 = 0, tau_peak2 = 0;
   double fe_min = INFINITY, fe_max = 0, V0 = 0, Vend = 0;
-  std::size_t contact = 0, rows = 0, faults = 0;
+  std::size_t contact = 0, rows = 0, faults = 0, damped = 0;
   ictl::Vector<double, 5> thd{};
   ictl::Vector<double, 2> thk{};
 
@@ -113,7 +113,9 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
     u_peak2 = std::max(u_peak2, std::abs(sig.output.u(1)));
     tau_peak1 = std::max(tau_peak1, std::abs(sig.tau(0)));
     tau_peak2 = std::max(tau_peak2, std::abs(sig.tau(1)));
-    faults += sig.output.status != ictl::ControlStatus::ok;
+    damped += sig.output.status == ictl::ControlStatus::singular_jacobian;
+    faults += sig.output.status == ictl::ControlStatus::invalid_measurement ||
+              sig.output.status == ictl::ControlStatus::non_finite;
     const double fe = sig.measurement.fe.norm();
     if (fe > 0) {
       ++contact;
@@ -147,8 +149,11 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
     std::printf("  contact in %.1f%% of samples; |f_e| for t >= 1 s in [%.3g, %.3g] N\n",
                 100.0 * static_cast<double>(contact) / static_cast<double>(rows), fe_min, fe_max);
   }
+  if (damped) {
+    std::printf("  J^ near singular (damped inverse): %zu samples\n", damped);
+  }
   if (faults) {
-    std::printf("  controller faults: %zu samples\n", faults);
+    std::printf("  controller faults (safe command, state held): %zu samples\n", faults);
   }
   std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
 }
@@ -221,7 +226,8 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
     }
     V_prev = V;
     fe_max = std::max(fe_max, sig.measurement.fe.norm());
-    faults += sig.output.status != ictl::ControlStatus::ok;
+    faults += sig.output.status == ictl::ControlStatus::invalid_measurement ||
+              sig.output.status == ictl::ControlStatus::non_finite;
     xbar_end = sig.output.xbar;
     fe_end = sig.measurement.fe;
     residual = sig.measurement.fe + ctrl.proportional_action(sig.output.xbar);  // (26) at rest
@@ -244,7 +250,7 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
     std::printf("  largest increase of V between samples: %.3g\n", V_rise);
   }
   if (faults) {
-    std::printf("  controller faults: %zu samples\n", faults);
+    std::printf("  controller faults (safe command, state held): %zu samples\n", faults);
   }
   std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
   if (s.name == "stiffness_t3a_rotradi") {

@@ -5,6 +5,10 @@ include(GoogleTest)
 add_library(ictl_allocation_counter STATIC support/allocation_counter.cpp)
 target_include_directories(ictl_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ictl_allocation_counter PUBLIC Eigen3::Eigen PRIVATE ictl_warnings)
+if(ICTL_SANITIZE)
+  # The sanitizers own malloc: count the C++ operators only (see allocation_counter.cpp).
+  target_compile_definitions(ictl_allocation_counter PUBLIC ICTL_COUNT_NEW_ONLY)
+endif()
 
 function(ictl_test name)
   add_executable(${name} ${name}.cpp)
@@ -35,11 +39,8 @@ ictl_test(test_stiffness_models)
 ictl_test(test_saturating_stiffness)
 ictl_test(test_stiffness_scenarios)
 
-# Replaces malloc, which the sanitizers do as well: left out of sanitizer builds.
-if(NOT ICTL_SANITIZE)
-  ictl_test(test_no_allocation)
-  target_link_libraries(test_no_allocation PRIVATE ictl_allocation_counter)
-endif()
+ictl_test(test_no_allocation)
+target_link_libraries(test_no_allocation PRIVATE ictl_allocation_counter)
 ictl_test(test_fixed_period)
 
 # Agreement with Orocos KDL, when Debian's liborocos-kdl-dev is installed.

@@ -32,6 +32,8 @@ TEST(NoAllocation, CounterSeesEveryKindOfAllocation) {
     delete p;
     EXPECT_EQ(scope.count(), 1);
   }
+#ifndef ICTL_COUNT_NEW_ONLY  // under the sanitizers, malloc belongs to them
+                             // (allocation_counter.cpp)
   {
     AllocationScope scope;
     void* p = std::malloc(64);
@@ -39,6 +41,7 @@ TEST(NoAllocation, CounterSeesEveryKindOfAllocation) {
     std::free(p);
     EXPECT_EQ(scope.count(), 1);
   }
+#endif
 #ifndef EIGEN_RUNTIME_NO_MALLOC  // there Eigen itself would stop the test at the allocation
   {
     AllocationScope scope;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "ictl/ictl.hpp"
@@ -167,15 +168,18 @@ struct Trace {
 };
 
 // A 10 kHz loop on the built-in plant (ictl::step, command held over the period), with bursts of
-// faulty readings at random ticks when `inject` is set.
+// faulty readings (of the kinds given) at random ticks when `inject` is set.
 template <class Loop>
 Trace run_with_faults(const Loop& loop, const typename Loop::State& X0, double duration,
-                      bool inject, unsigned seed) {
+                      bool inject, unsigned seed, const std::vector<Fault>& kinds) {
   constexpr int N = Loop::N;
+  using JointVector = typename Loop::JointVector;
+  using PlantState = Eigen::Matrix<double, 2 * N, 1>;
   const double dt = 1e-4;
   std::mt19937 gen(seed);
-  std::uniform_int_distribution<int> burst_start(1000, static_cast<int>(duration / dt) - 3000),
-      kind(0, 3);
+  // Bursts start between 0.1 s and 2 s before the end, so the last second is after all of them.
+  std::uniform_int_distribution<int> burst_start(1000, static_cast<int>((duration - 2.0) / dt));
+  std::uniform_int_distribution<std::size_t> kind(0, kinds.size() - 1);
   std::vector<int> starts;
   starts.reserve(6);
   for (int b = 0; b < 6; ++b) {
@@ -184,17 +188,17 @@ Trace run_with_faults(const Loop& loop, const typename Loop::State& X0, double d
   Trace tr;
   typename Loop::State X = X0;
   auto c = typename Loop::ControllerState(X0.template tail<Loop::NC>());
-  const auto& limits = loop.controller().options().torque_limit;
+  const JointVector limits = loop.options().torque_limit;
   const int steps = static_cast<int>(duration / dt);
   for (int k = 0; k <= steps; ++k) {
     const double t = k * dt;
-    const Vec2 q = X.template head<N>(), qd = X.template segment<N>(N);
+    const JointVector q = X.template head<N>(), qd = X.template segment<N>(N);
     auto m = loop.measure(q, qd);
     bool faulty = false;
     if (inject) {
       for (int s0 : starts) {
         if (k >= s0 && k < s0 + 20) {  // 2 ms bursts
-          m = corrupt<Impedance>(m, static_cast<Fault>((s0 + kind(gen)) % 4));
+          m = corrupt<std::decay_t<decltype(loop.controller())>>(m, kinds[kind(gen)]);
           faulty = true;
         }
       }
@@ -213,12 +217,13 @@ Trace run_with_faults(const Loop& loop, const typename Loop::State& X0, double d
       tr.t.push_back(t);
       tr.error.push_back((loop.trajectory().at(t).x - loop.measure(q, qd).x).norm());
     }
-    const Vec2 tau = loop.saturate(out.u);
-    Eigen::Vector4d y;
+    const JointVector tau = loop.saturate(out.u);
+    PlantState y;
     y << q, qd;
-    auto f = [&](double, const Eigen::Vector4d& z) {
-      Eigen::Vector4d dz;
-      dz << z.tail<2>(), loop.plant_acceleration(z.head<2>(), z.tail<2>(), tau);
+    auto f = [&](double, const PlantState& z) {
+      PlantState dz;
+      dz << z.template tail<N>(),
+          loop.plant_acceleration(z.template head<N>(), z.template tail<N>(), tau);
       return dz;
     };
     y = ictl::rk4_step(f, t, y, dt);
@@ -226,6 +231,17 @@ Trace run_with_faults(const Loop& loop, const typename Loop::State& X0, double d
     X.template tail<Loop::NC>() = c;
   }
   return tr;
+}
+
+// Largest difference of the tracking errors of two runs from time t0 on.
+double worst_difference(const Trace& a, const Trace& b, double t0) {
+  double worst = 0;
+  for (std::size_t k = 0; k < a.t.size(); ++k) {
+    if (a.t[k] >= t0) {
+      worst = std::max(worst, std::abs(a.error[k] - b.error[k]));
+    }
+  }
+  return worst;
 }
 
 TEST(Faults, ImpedanceScenarioRidesThroughFaultyReadings) {
@@ -243,23 +259,39 @@ TEST(Faults, ImpedanceScenarioRidesThroughFaultyReadings) {
   const Loop loop(plant, law, ictl::RingSurface<double>(s.x_o, s.rho_e, s.k_e),
                   ictl::CirclePath<double>(s.x_o, s.rho, s.omega_a, s.phase), lo);
   const auto X0 = loop.initial_state(ictl::scenarios::initial_joints(s), Vec2::Zero());
-  const Trace clean = run_with_faults(loop, X0, 6.0, false, 1);
-  const Trace faulty = run_with_faults(loop, X0, 6.0, true, 1);
+  const std::vector<Fault> kinds = {Fault::nan_q, Fault::inf_qd, Fault::huge_fe, Fault::nan_x};
+  const Trace clean = run_with_faults(loop, X0, 6.0, false, 1, kinds);
+  const Trace faulty = run_with_faults(loop, X0, 6.0, true, 1, kinds);
   EXPECT_EQ(faulty.faulty_ticks, 120);
   EXPECT_TRUE(faulty.commands_ok);
   EXPECT_TRUE(faulty.estimates_frozen);
   EXPECT_TRUE(faulty.status_flagged);
-  // After the last burst (no later than 3 s before the end) the run is back where the clean one is:
+  // After the last burst (it ends by 2 s before the end) the run is back where the clean one is:
   // over the last second the tracking errors agree to 1 mm (measured: 0.05 mm).
-  double worst = 0;
-  for (std::size_t k = 0; k < clean.t.size(); ++k) {
-    if (clean.t[k] >= 5.0) {
-      worst = std::max(worst, std::abs(clean.error[k] - faulty.error[k]));
-    }
-  }
+  const double worst = worst_difference(clean, faulty, 5.0);
   std::printf("faults: %d faulty ticks; last second |error - clean error| <= %.3g m\n",
               faulty.faulty_ticks, worst);
   EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Faults, StiffnessScenariosRideThroughFaultyReadings) {
+  // [SS] Test 2 (three-segment path) on both robots; the law reads q, qdot and x (not f_e).
+  for (auto s : {ictl::scenarios::stiffness_t2_rotradi(), ictl::scenarios::stiffness_t2_scara()}) {
+    ictl::scenarios::with_loop(s, [&](const auto& loop, const auto& X0) {
+      const std::vector<Fault> kinds = {Fault::nan_q, Fault::inf_qd, Fault::nan_x};
+      const Trace clean = run_with_faults(loop, X0, 6.0, false, 2, kinds);
+      const Trace faulty = run_with_faults(loop, X0, 6.0, true, 2, kinds);
+      EXPECT_EQ(faulty.faulty_ticks, 120) << s.name;
+      EXPECT_TRUE(faulty.commands_ok) << s.name;
+      EXPECT_TRUE(faulty.status_flagged) << s.name;
+      // A 2 ms burst of held gravity compensation moves the arm little; the law then pulls it back
+      // onto the path: over the last second the errors agree to 1 mm.
+      const double worst = worst_difference(clean, faulty, 5.0);
+      std::printf("%s: %d faulty ticks; last second |error - clean error| <= %.3g m\n",
+                  s.name.c_str(), faulty.faulty_ticks, worst);
+      EXPECT_LT(worst, 1e-3) << s.name;
+    });
+  }
 }
 
 // --- 3. Singular configuration, projection, divergence

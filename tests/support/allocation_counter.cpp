@@ -1,5 +1,9 @@
 // Interposes the C allocation functions of glibc and the C++ allocation operators. Each counts,
 // then forwards to glibc's own implementation (__libc_*), so nothing else changes.
+//
+// Under AddressSanitizer (ICTL_COUNT_NEW_ONLY, set by ICTL_SANITIZE) the sanitizer owns malloc:
+// only the C++ operators are replaced, forwarding to the (intercepted) malloc, and Eigen's own
+// allocations are caught by EIGEN_RUNTIME_NO_MALLOC in that build instead.
 #include "allocation_counter.hpp"
 
 #include <atomic>
@@ -7,6 +11,7 @@
 #include <cstdlib>
 #include <new>
 
+#ifndef ICTL_COUNT_NEW_ONLY
 // glibc's own allocator entry points: reserved names by design, since this file replaces malloc.
 extern "C" {
 void* __libc_malloc(std::size_t);                 // NOLINT(bugprone-reserved-identifier)
@@ -15,6 +20,7 @@ void* __libc_realloc(void*, std::size_t);         // NOLINT(bugprone-reserved-id
 void* __libc_memalign(std::size_t, std::size_t);  // NOLINT(bugprone-reserved-identifier)
 void __libc_free(void*);                          // NOLINT(bugprone-reserved-identifier)
 }
+#endif
 
 namespace {
 std::atomic<std::int64_t> g_allocations{0};
@@ -23,6 +29,16 @@ inline void count() { g_allocations.fetch_add(1, std::memory_order_relaxed); }
 
 std::int64_t ictl_support::allocations() { return g_allocations.load(std::memory_order_relaxed); }
 
+#ifdef ICTL_COUNT_NEW_ONLY
+namespace {
+void* raw_malloc(std::size_t n) { return std::malloc(n); }  // NOLINT(cppcoreguidelines-no-malloc)
+void* raw_memalign(std::size_t a, std::size_t n) {
+  void* p = nullptr;
+  return posix_memalign(&p, a, n) == 0 ? p : nullptr;
+}
+void raw_free(void* p) { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
+}  // namespace
+#else
 extern "C" {
 void* malloc(std::size_t n) {
   count();
@@ -51,12 +67,18 @@ int posix_memalign(void** out, std::size_t a, std::size_t n) {
 }
 void free(void* p) { __libc_free(p); }
 }
+namespace {
+void* raw_malloc(std::size_t n) { return __libc_malloc(n); }
+void* raw_memalign(std::size_t a, std::size_t n) { return __libc_memalign(a, n); }
+void raw_free(void* p) { __libc_free(p); }
+}  // namespace
+#endif
 
 namespace {
 void* allocate(std::size_t n, std::size_t align = 0) {
   count();
-  void* p = align > alignof(std::max_align_t) ? __libc_memalign(align, n ? n : 1)
-                                              : __libc_malloc(n ? n : 1);
+  void* p =
+      align > alignof(std::max_align_t) ? raw_memalign(align, n ? n : 1) : raw_malloc(n ? n : 1);
   if (p == nullptr) {
     throw std::bad_alloc();
   }
@@ -74,17 +96,17 @@ void* operator new[](std::size_t n, std::align_val_t a) {
 }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
   count();
-  return __libc_malloc(n ? n : 1);
+  return raw_malloc(n ? n : 1);
 }
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
   count();
-  return __libc_malloc(n ? n : 1);
+  return raw_malloc(n ? n : 1);
 }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete(void* p) noexcept { raw_free(p); }
+void operator delete[](void* p) noexcept { raw_free(p); }
+void operator delete(void* p, std::size_t) noexcept { raw_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { raw_free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { raw_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { raw_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { raw_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { raw_free(p); }
