@@ -6,7 +6,8 @@ target_link_libraries(ictl_user_loop PRIVATE ictl::ictl ictl_warnings)
 
 # Paper scenarios on MuJoCo, when Debian's libmujoco-dev (with libqhull-dev) is installed.
 find_package(mujoco QUIET)
-if(mujoco_FOUND AND EXISTS /usr/include/libqhull_r)
+# Left out of sanitizer builds: no test runs it, and the suite there is about the tests.
+if(mujoco_FOUND AND EXISTS /usr/include/libqhull_r AND NOT ICTL_SANITIZE)
   add_executable(ictl_reproduce_mujoco reproduce_mujoco.cpp)
   target_link_libraries(ictl_reproduce_mujoco PRIVATE ictl::ictl ictl_warnings mujoco::mujoco)
   target_compile_definitions(ictl_reproduce_mujoco PRIVATE ICTL_MJCF_DIR="${PROJECT_SOURCE_DIR}/models/mjcf")

@@ -1,7 +1,16 @@
 #!/usr/bin/env bash
 # Checks the code against .clang-format and .clang-tidy and builds the API reference; fails on any
 # finding or Doxygen warning.
+#   scripts/lint.sh          clang-tidy on every source (tests and benchmarks too, ~5 min on 2 cores)
+#   scripts/lint.sh --ci     clang-tidy on the examples only, which include every public header and
+#                            instantiate both laws on every robot: the library is checked in full,
+#                            its tests and benchmarks are left to the full run (keeps CI short)
 set -euo pipefail
+mode="${1:-full}"
+if [[ "$mode" != "full" && "$mode" != "--ci" ]]; then
+  echo "usage: scripts/lint.sh [--ci]" >&2
+  exit 2
+fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev clang-format clang-tidy \
   doxygen libbenchmark-dev liborocos-kdl-dev libmujoco-dev libqhull-dev
@@ -13,7 +22,12 @@ cmake -S "$root" -B "$build" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DICTL_BUILD_BEN
 # Headers are checked through the sources that include them (HeaderFilterRegex).
 # clang-tidy reports its suppressed (system header) warnings as a count on stderr: filtered out.
 # tests/install/consumer is a separate project (built by the install test), not in this database.
-git ls-files 'examples/*.cpp' 'tests/*.cpp' 'bench/*.cpp' ':!:tests/install/*' |
+if [[ "$mode" == "--ci" ]]; then
+  sources=('examples/*.cpp')
+else
+  sources=('examples/*.cpp' 'tests/*.cpp' 'bench/*.cpp' ':!:tests/install/*')
+fi
+git ls-files "${sources[@]}" |
   xargs -P 2 -n 1 clang-tidy -p "$build" --quiet 2> >(grep -v "warnings generated" >&2)
 # The API reference: Doxygen fails on any warning (docs/Doxyfile.in).
 cmake --build "$build" --target docs

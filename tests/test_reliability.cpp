@@ -92,6 +92,24 @@ TEST(Validation, EveryConstructorNamesTheParameterItsValueAndTheCondition) {
   set.divergence_bound = 0;
   EXPECT_REJECTED(ictl::detail::make_grid(set), "divergence_bound = 0 must be > 0");
 
+  // Potentials, and the stiffness law's fault bounds.
+  EXPECT_REJECTED((ictl::PdPotential<double, 2>(Vec2(1, -1))), "K_P must be a positive definite");
+  EXPECT_REJECTED((ictl::TanhPotential<double, 2>(Vec2(kNaN, 1))), "must be finite");
+  {
+    using Sat = ictl::LinearTanhSaturation<double>;
+    using SatD = ictl::HardSaturation<double>;
+    ictl::SaturatingStiffnessController<ictl::Scara<>>::Gains g;
+    g.K_P = Vec3(750, 750, 700);
+    g.K_D = Vec3(150, 150, 1900);
+    g.T = Vec3(150, 15, 130);
+    g.rule = ictl::DesignRule::remark2;
+    g.bounds.qd = 0;
+    EXPECT_REJECTED((ictl::SaturatingStiffnessController<ictl::Scara<>>(
+                        ictl::Scara<>(), g, {Sat(22.5, 25), Sat(18, 20), Sat(57.15, 63.5)},
+                        {SatD(3), SatD(3), SatD(32)})),
+                    "bounds.qd = 0 must be > 0");
+  }
+
   // The closed loop's actuator limits.
   const auto s = ictl::scenarios::impedance_t1_lissajous();
   const Impedance law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0);
@@ -101,6 +119,18 @@ TEST(Validation, EveryConstructorNamesTheParameterItsValueAndTheCondition) {
   lo.torque_limit = Vec2(150, 0);
   EXPECT_REJECTED(Loop(Arm(), law, {}, ictl::LissajousPath<double>(s.x_o, s.rho, 3, 2), lo),
                   "torque_limit[2] = 0 must be > 0 (infinity for none)");
+  // The sampled loop's settings.
+  const Loop loop(Arm(), law, {}, ictl::LissajousPath<double>(s.x_o, s.rho, 3, 2));
+  const auto X0 = loop.initial_state(ictl::scenarios::initial_joints(s), Vec2::Zero());
+  auto sampled = [&](auto edit) {
+    ictl::SampledSettings ss;
+    ss.duration = 0.01;
+    edit(ss);
+    ictl::simulate_sampled(loop, X0, ss, [](double, const auto&, const auto&, const auto&) {});
+  };
+  EXPECT_REJECTED(sampled([](auto& ss) { ss.period = -1e-3; }), "period = -0.001 must be > 0");
+  EXPECT_REJECTED(sampled([](auto& ss) { ss.substeps = 0; }), "substeps = 0 must be >= 1");
+  EXPECT_EQ(message_of([&] { sampled([](auto&) {}); }), "accepted");
   lo = Loop::Options();
   lo.measured_acceleration = true;
   EXPECT_REJECTED(Loop(Arm(), law, {}, ictl::LissajousPath<double>(s.x_o, s.rho, 3, 2), lo),
@@ -380,6 +410,9 @@ TEST(Divergence, TheSimulatorNamesTheTimeAndTheVariable) {
       ictl::ClosedLoop<Arm, Impedance, ictl::RingSurface<double>, ictl::CirclePath<double>>;
   const Loop loop(Arm(), law, ictl::RingSurface<double>(s.x_o, s.rho_e, s.k_e),
                   ictl::CirclePath<double>(s.x_o, s.rho, s.omega_a, s.phase));
+  EXPECT_EQ(loop.state_name(1), "q2");
+  EXPECT_EQ(loop.state_name(4), "theta_d^1");
+  EXPECT_EQ(loop.state_name(4 + 5 + 2 + 2 + 2 + 2 + 1), "W_k(2,1)");
   ictl::SimulationSettings set;
   set.step = 1e-4;
   set.duration = 2.0;
@@ -479,7 +512,7 @@ void random_steps(const Law& law, typename Law::State state, const Eigen::Vector
       ++faults;
       ASSERT_EQ((state - before).norm(), 0.0);  // nothing of a fault reaches the state
     }
-    if (!state.allFinite() || state.cwiseAbs().maxCoeff() > 1e6) {
+    if (!state.allFinite() || (state.size() > 0 && state.cwiseAbs().maxCoeff() > 1e6)) {
       state = before;  // keep the state plausible
     }
   }

@@ -8,7 +8,7 @@ execute_process(
 if(rc EQUAL 0)
   message(FATAL_ERROR "a diverging run exited 0:\n${out}${err}")
 endif()
-if(NOT err MATCHES "diverged at t = [0-9.e-]+ s: [a-z0-9]+ \\(component [0-9]+\\)")
+if(NOT err MATCHES "diverged at t = [0-9.e-]+ s: [^ ]+ \\(component [0-9]+\\)")
   message(FATAL_ERROR "the error does not name the time and the variable:\n${err}")
 endif()
 file(GLOB left "${OUT}/*.csv" "${OUT}/*.part")

@@ -23,6 +23,7 @@
 #include <cmath>
 
 #include <limits>
+#include <string>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -51,6 +52,31 @@ class AdaptiveImpedanceState : public Vector<Scalar, P + R + 3 * M + M * R + N> 
 
   using Base = Vector<Scalar, kSize>;
   using WkMatrix = Matrix<Scalar, M, R>;
+
+  /// Name of component i in the paper's notation (1-based indices), for error messages.
+  static std::string name(int i) {
+    auto one = [](const char* what, int k) { return what + std::to_string(k + 1); };
+    if (i < kThetaK) {
+      return one("theta_d^", i - kThetaD);
+    }
+    if (i < kXfe) {
+      return one("theta_k^", i - kThetaK);
+    }
+    if (i < kXdFe) {
+      return one("x_fe", i - kXfe);
+    }
+    if (i < kW) {
+      return one("dx_fe", i - kXdFe);
+    }
+    if (i < kWk) {
+      return one("w", i - kW);
+    }
+    if (i < kVa) {
+      const int k = i - kWk;  // column-major
+      return "W_k(" + std::to_string(k % M + 1) + "," + std::to_string(k / M + 1) + ")";
+    }
+    return one("v_a", i - kVa);
+  }
 
   AdaptiveImpedanceState() : Base(Base::Zero()) {}
   template <typename Derived>

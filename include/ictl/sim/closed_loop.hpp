@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/LU>
 
@@ -15,6 +16,13 @@
 #include "ictl/sim/forward_dynamics.hpp"
 
 namespace ictl {
+
+namespace detail {
+template <class S, class = void>
+struct has_component_names : std::false_type {};
+template <class S>
+struct has_component_names<S, std::void_t<decltype(S::name(0))>> : std::true_type {};
+}  // namespace detail
 
 template <class Model, class Controller, class Environment, class Trajectory>
 class ClosedLoop {
@@ -92,6 +100,9 @@ class ClosedLoop {
     }
     if (i < 2 * N) {
       return "dq" + std::to_string(i - N + 1);
+    }
+    if constexpr (detail::has_component_names<ControllerState>::value) {
+      return ControllerState::name(i - 2 * N);
     }
     return "controller state " + std::to_string(i - 2 * N);
   }
