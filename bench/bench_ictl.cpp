@@ -280,11 +280,15 @@ void BM_AdaptiveImpedance_Evaluate(benchmark::State& s) {
   timed(s,
         [&](int k) { benchmark::DoNotOptimize(impedance().evaluate(in.m[k], in.r[k], in.s[k])); });
 }
+// Each step starts from the recorded state of its sample (a copy), so repeated iterations do not
+// integrate one measurement into a drifting, eventually faulty state.
 void BM_AdaptiveImpedance_Step(benchmark::State& s) {
   const auto& in = impedance_inputs();
-  auto states = in.s;
+  Impedance::State state;
   timed(s, [&](int k) {
-    benchmark::DoNotOptimize(ictl::step(impedance(), in.m[k], in.r[k], states[k], 1e-3));
+    state = in.s[k];
+    benchmark::DoNotOptimize(ictl::step(impedance(), in.m[k], in.r[k], state, 1e-3));
+    benchmark::DoNotOptimize(state);
   });
 }
 void BM_AdaptiveImpedance_Step_Dynamic(benchmark::State& s) {
@@ -294,12 +298,14 @@ void BM_AdaptiveImpedance_Step_Dynamic(benchmark::State& s) {
   for (int k = 0; k < kStates; ++k) {
     states[k] = in.s[k];
   }
-  Eigen::VectorXd sdot;
+  Eigen::VectorXd state(states[0].size()), sdot;
   timed(s, [&](int k) {
+    state = states[k];  // as the library's step: from the sample's state (no allocation: same size)
     const Eigen::VectorXd u = law.evaluate(in.m[k].q, in.m[k].qd, in.m[k].x, in.m[k].fe, in.r[k].x,
-                                           in.r[k].xd, in.r[k].xdd, states[k], sdot);
-    states[k] += 1e-3 * sdot;
+                                           in.r[k].xd, in.r[k].xdd, state, sdot);
+    state += 1e-3 * sdot;
     benchmark::DoNotOptimize(u);
+    benchmark::DoNotOptimize(state);
   });
 }
 BENCHMARK(BM_AdaptiveImpedance_Compute);
@@ -379,10 +385,14 @@ void BM_Stiffness_Step(benchmark::State& s) {
 template <class Robot, ictl::StiffnessForm Form, bool FromScenario = true>
 void BM_Stiffness_Compute_Dynamic(benchmark::State& s) {
   const auto& in = stiffness_inputs<Robot, FromScenario>();
-  ictl_bench::dynamic::SaturatingStiffness law{
-      Vec3(1550, 1550, 1250), Vec3(100, 100, 370), Vec3(22.5, 18, 57.15),
-      Vec3(25, 20, 63.5),     Vec3(3, 3, 32),      Form == ictl::StiffnessForm::spd};
   const bool rot = std::is_same<Robot, ictl::Rotradi<>>::value;
+  const ictl_bench::dynamic::SaturatingStiffness law{Vec3(1550, 1550, 1250),
+                                                     Vec3(100, 100, 370),
+                                                     Vec3(22.5, 18, 57.15),
+                                                     Vec3(25, 20, 63.5),
+                                                     Vec3(3, 3, 32),
+                                                     stiffness_law<Robot>(Form).gains().T,
+                                                     Form == ictl::StiffnessForm::spd};
   timed(s, [&](int k) {
     const Eigen::VectorXd q = in.m[k].q, qd = in.m[k].qd, x = in.m[k].x, xd = in.r[k].x;
     const Eigen::VectorXd u =
@@ -571,17 +581,24 @@ void check_peers() {
   for (auto form : {kSpSd, kSpd}) {
     const auto rot = stiffness_law<Rot>(form);
     const auto sca = stiffness_law<Sca>(form);
-    const ictl_bench::dynamic::SaturatingStiffness dyn_s{
-        Vec3(1550, 1550, 1250), Vec3(100, 100, 370), Vec3(22.5, 18, 57.15),
-        Vec3(25, 20, 63.5),     Vec3(3, 3, 32),      form == kSpd};
+    auto dyn = [&](const Vec3& T) {
+      return ictl_bench::dynamic::SaturatingStiffness{Vec3(1550, 1550, 1250),
+                                                      Vec3(100, 100, 370),
+                                                      Vec3(22.5, 18, 57.15),
+                                                      Vec3(25, 20, 63.5),
+                                                      Vec3(3, 3, 32),
+                                                      T,
+                                                      form == kSpd};
+    };
+    const auto dyn_r = dyn(rot.gains().T), dyn_c = dyn(sca.gains().T);
     for (int k = 0; k < kStates; ++k) {
       const auto& ir = k % 2 ? stiffness_inputs<Rot>() : stiffness_inputs<Rot, false>();
       const auto& is = k % 2 ? stiffness_inputs<Sca>() : stiffness_inputs<Sca, false>();
-      const Eigen::VectorXd ur = dyn_s.evaluate(
+      const Eigen::VectorXd ur = dyn_r.evaluate(
           ir.m[k].q, ir.m[k].qd, ir.m[k].x, ir.r[k].x,
           [](const Eigen::VectorXd& v) { return ictl_bench::dynamic::rotradi_jacobian(v); },
           [](const Eigen::VectorXd& v) { return ictl_bench::dynamic::rotradi_gravity(v); });
-      const Eigen::VectorXd us = dyn_s.evaluate(
+      const Eigen::VectorXd us = dyn_c.evaluate(
           is.m[k].q, is.m[k].qd, is.m[k].x, is.r[k].x,
           [](const Eigen::VectorXd& v) { return ictl_bench::dynamic::scara_jacobian(v); },
           [](const Eigen::VectorXd& v) { return ictl_bench::dynamic::scara_gravity(v); });

@@ -92,6 +92,14 @@ struct AdaptiveImpedance {
   VectorXd evaluate(const VectorXd& q, const VectorXd& qd, const VectorXd& x, const VectorXd& fe,
                     const VectorXd& xd, const VectorXd& xd_dot, const VectorXd& xd_ddot,
                     const VectorXd& s, VectorXd& sdot) const {
+    // The library's checks of the readings and the reference (its fault path is not taken here).
+    auto plausible = [](const VectorXd& v, double b) { return (v.array().abs() <= b).all(); };
+    if (!plausible(q, 1e3) || !plausible(qd, 1e3) || !plausible(x, 1e3) || !plausible(fe, 1e6) ||
+        !plausible(xd, 1e3) || !plausible(xd_dot, 1e3) || !plausible(xd_ddot, 1e6) ||
+        !s.allFinite()) {
+      sdot = VectorXd::Zero(s.size());
+      return VectorXd::Zero(q.size());
+    }
     const VectorXd thd = s.segment(0, 5), thk = s.segment(5, 2);
     const VectorXd x_fe = s.segment(7, 2), v_fe = s.segment(9, 2), w = s.segment(11, 2);
     const MatrixXd Wk = Eigen::Map<const MatrixXd>(s.data() + 13, 2, 2);
@@ -99,6 +107,10 @@ struct AdaptiveImpedance {
     const VectorXd a_fe =
         M_d.cwiseInverse().cwiseProduct(fe - B_d.cwiseProduct(v_fe) - K_d.cwiseProduct(x_fe));
     const MatrixXd Jh = arm_jacobian(q, thk);
+    if (std::abs(Jh.determinant()) < 0.01 * Jh.squaredNorm()) {  // the library's damping threshold
+      sdot = VectorXd::Zero(s.size());
+      return VectorXd::Zero(q.size());  // never reached on the benchmark's states
+    }
     const MatrixXd M0 = arm_inertia(q, theta_d0);
     const MatrixXd M0inv = M0.inverse();
     const VectorXd xi = xd - x - x_fe;
@@ -123,25 +135,33 @@ struct AdaptiveImpedance {
     sdot.resize(19);
     sdot << thd_dot, thk_dot, v_fe, a_fe, z,
         Eigen::Map<const VectorXd>(MatrixXd(lambda * (Yk - Wk)).data(), 4), alpha;
-    return u;
+    return u.allFinite() ? u : VectorXd::Zero(q.size());
   }
 };
 
 // --- Saturating stiffness law of [SS], for any 3-DOF model given as functions ------------------
 
-/// u = J^T (-s_d - s_P(K_P xbar)) + g with (34) for s_P and (35) for s_D, dynamic sizes.
+/// u = clip_T(J^T (-s_d - s_P(K_P xbar)) + g) with (34) for s_P and (35) for s_D, dynamic sizes,
+/// with the library's checks of the readings (gravity held on a bad qdot or x, zero on a bad q).
 struct SaturatingStiffness {
-  VectorXd K_P, K_D, L_P, M_P, M_D;
+  VectorXd K_P, K_D, L_P, M_P, M_D, T;
   bool spd;
 
   static double linear_tanh(double s, double L, double M) {
     const double a = std::abs(s);
     return a <= L ? s : std::copysign(L + (M - L) * std::tanh((a - L) / (M - L)), s);
   }
+  static bool plausible(const VectorXd& v) { return (v.array().abs() <= 1e3).all(); }
 
   template <class Jacobian, class Gravity>
   VectorXd evaluate(const VectorXd& q, const VectorXd& qd, const VectorXd& x, const VectorXd& xd,
                     Jacobian&& jacobian, Gravity&& gravity) const {
+    if (!plausible(q)) {
+      return VectorXd::Zero(q.size());
+    }
+    if (!plausible(qd) || !plausible(x) || !plausible(xd)) {
+      return gravity(q).cwiseMax(-T).cwiseMin(T);
+    }
     const MatrixXd J = jacobian(q);
     const VectorXd xdot = J * qd;
     const VectorXd xbar = x - xd;
@@ -151,7 +171,8 @@ struct SaturatingStiffness {
       ux(j) = spd ? -linear_tanh(kx + kv, L_P(j), M_P(j))
                   : -std::max(-M_D(j), std::min(M_D(j), kv)) - linear_tanh(kx, L_P(j), M_P(j));
     }
-    return J.transpose() * ux + gravity(q);
+    VectorXd u = (J.transpose() * ux + gravity(q)).cwiseMax(-T).cwiseMin(T);
+    return u.allFinite() ? u : VectorXd::Zero(q.size());
   }
 };
 

@@ -226,23 +226,25 @@ class AdaptiveImpedanceController {
   /// The law and the derivative of its state, in one pass. Never throws, never allocates, and
   /// returns a finite command within the torque limits whatever the inputs (docs/reliability.md).
   Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
-    Output out;
+    // Every check first, branch-free, then one branch to the (out-of-line) safe command: the good
+    // path then builds its Output only once it is known to be needed.
     const MeasurementBounds<Scalar>& b = options_.bounds;
-    if (!detail::within(m.q, b.q) || !s.allFinite()) {
-      out.status = !s.allFinite() ? ControlStatus::non_finite : ControlStatus::invalid_measurement;
-      return out;  // nothing can be evaluated: zero torque, state frozen
+    const bool measured = acceleration_ == AccelerationSource::measured;
+    const bool state_finite = detail::all_finite(s);
+    const bool q_valid = detail::within(m.q, b.q);
+    const bool readings_valid =
+        detail::within(m.qd, b.qd) & detail::within(m.x, b.x) & detail::within(m.fe, b.fe) &
+        (!measured | detail::within(m.qdd, b.qdd)) & detail::within(ref.x, b.x) &
+        detail::within(ref.xd, b.qd) & detail::within(ref.xdd, b.qdd);
+    if (!(state_finite & q_valid & readings_valid)) {
+      return safe_command(m, s, state_finite, q_valid);
     }
+    Output out;
     const typename Model::Trig trig = Model::trig(m.q);
     const KinParams thk =
         s.theta_k_hat().cwiseMax(options_.theta_k_min).cwiseMin(options_.theta_k_max);
     const DynParams thd =
         s.theta_d_hat().cwiseMax(options_.theta_d_min).cwiseMin(options_.theta_d_max);
-    const bool measured = acceleration_ == AccelerationSource::measured;
-    if (!detail::within(m.qd, b.qd) || !detail::within(m.x, b.x) || !detail::within(m.fe, b.fe) ||
-        (measured && !detail::within(m.qdd, b.qdd)) || !detail::within(ref.x, b.x) ||
-        !detail::within(ref.xd, b.qd) || !detail::within(ref.xdd, b.qdd)) {
-      return hold(ControlStatus::invalid_measurement, trig, thd, out);
-    }
 
     // Impedance filter (11): M_d xdd_fe + B_d xd_fe + K_d x_fe = f_e.
     const TaskVector x_fe = s.x_fe();
@@ -302,8 +304,8 @@ class AdaptiveImpedanceController {
     if (measured) {
       d.v_a().setZero();
     }
-    if (!out.u.allFinite() || !d.allFinite()) {
-      return hold(ControlStatus::non_finite, trig, thd, out);
+    if (!(detail::all_finite(out.u) & detail::all_finite(d))) {
+      return hold(ControlStatus::non_finite, trig, thd);
     }
     out.u = out.u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
     return out;
@@ -350,16 +352,27 @@ class AdaptiveImpedanceController {
   }
 
  private:
-  // The safe command when the law cannot be trusted: gravity compensation with the current
-  // estimates (clipped to the limits), or zero torque if even that is not finite; the state frozen.
-  Output hold(ControlStatus status, const typename Model::Trig& trig, const DynParams& thd,
-              Output& out) const {
+  // The safe command when the law cannot be trusted (docs/reliability.md): zero torque without a
+  // usable q or state; otherwise gravity compensation with the current estimates (clipped to the
+  // limits), or zero if even that is not finite. The state is frozen either way.
+  Output safe_command(const MeasurementType& m, const State& s, bool state_finite,
+                      bool q_valid) const {
+    if (!state_finite || !q_valid) {
+      Output out;
+      out.status = state_finite ? ControlStatus::invalid_measurement : ControlStatus::non_finite;
+      return out;
+    }
+    const DynParams thd =
+        s.theta_d_hat().cwiseMax(options_.theta_d_min).cwiseMin(options_.theta_d_max);
+    return hold(ControlStatus::invalid_measurement, Model::trig(m.q), thd);
+  }
+  Output hold(ControlStatus status, const typename Model::Trig& trig, const DynParams& thd) const {
+    Output out;
     out.u = Model::gravity(trig, thd);
-    if (!out.u.allFinite()) {
+    if (!detail::all_finite(out.u)) {
       out.u.setZero();
     }
     out.u = out.u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
-    out.state_dot.setZero();
     out.status = status;
     return out;
   }
@@ -383,7 +396,12 @@ class AdaptiveImpedanceController {
     const Scalar c = conditioning(J, F);
     const Scalar eps = options_.singularity;
     if (c >= eps) {
-      return J.partialPivLu().solve(v);
+      if constexpr (N == 2) {  // c >= eps bounds the conditioning: the adjugate is exact enough
+        const Scalar det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
+        return JointVector(J(1, 1) * v(0) - J(0, 1) * v(1), J(0, 0) * v(1) - J(1, 0) * v(0)) / det;
+      } else {
+        return J.partialPivLu().solve(v);
+      }
     }
     status = ControlStatus::singular_jacobian;
     const Scalar ratio = c / eps;

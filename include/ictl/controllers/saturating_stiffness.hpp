@@ -165,18 +165,15 @@ class SaturatingStiffnessController {
   /// inputs: by the design's bound when it holds, and by clipping to T_i otherwise (Remark 2).
   Output evaluate(const MeasurementType& m, const Reference& ref,
                   const State& /*s*/) const noexcept {
-    Output out;
     const MeasurementBounds<Scalar>& b = gains_.bounds;
-    if (!detail::within(m.q, b.q)) {
-      out.status = ControlStatus::invalid_measurement;
-      return out;  // zero torque: not even gravity can be compensated without q
+    const bool q_valid = detail::within(m.q, b.q);
+    const bool readings_valid =
+        detail::within(m.qd, b.qd) & detail::within(m.x, b.x) & detail::within(ref.x, b.x);
+    if (!(q_valid & readings_valid)) {
+      return safe_command(m, q_valid);
     }
+    Output out;
     const typename Model::Trig trig = Model::trig(m.q);
-    if (!detail::within(m.qd, b.qd) || !detail::within(m.x, b.x) || !detail::within(ref.x, b.x)) {
-      out.u = clip(model_.gravity(trig));  // hold against gravity
-      out.status = ControlStatus::invalid_measurement;
-      return out;
-    }
     const Matrix<Scalar, M, N> J = model_.jacobian(trig);
     const TaskVector xd = J * m.qd;
     out.xbar = m.x - ref.x;
@@ -191,7 +188,7 @@ class SaturatingStiffnessController {
       }
     }
     out.u = clip(J.transpose() * out.u_x + model_.gravity(trig));  // (7) with J^T g_x = g
-    if (!out.u.allFinite()) {
+    if (!detail::all_finite(out.u)) {
       out.u.setZero();
       out.status = ControlStatus::non_finite;
     }
@@ -266,6 +263,17 @@ class SaturatingStiffnessController {
  private:
   // |u_i| <= T_i: a no-op where the design's bound holds, the guarantee where it does not.
   JointVector clip(const JointVector& u) const { return u.cwiseMax(-gains_.T).cwiseMin(gains_.T); }
+
+  // The safe command on a faulty reading (docs/reliability.md): zero torque without a usable q
+  // (not even gravity can be compensated), gravity compensation within T otherwise.
+  Output safe_command(const MeasurementType& m, bool q_valid) const {
+    Output out;
+    out.status = ControlStatus::invalid_measurement;
+    if (q_valid) {
+      out.u = clip(model_.gravity(Model::trig(m.q)));
+    }
+    return out;
+  }
 
   template <class Sat>
   static TaskVector bounds(const std::array<Sat, M>& s) {
