@@ -534,29 +534,16 @@ TEST(RandomInputs, EveryControllerStepIsFiniteAndWithinItsLimits) {
   random_steps(pd, pd.initial_state(m0), o.torque_limit, 1, kRandomInputs / 4);
   random_steps(tanh_law, tanh_law.initial_state(m0), o.torque_limit, 2, kRandomInputs / 4);
 
-  using Sat = ictl::LinearTanhSaturation<double>;
-  using SatD = ictl::HardSaturation<double>;
+  // Both stiffness forms on both robots, with the gains, saturations and limits of [SS] Test 2.
+  unsigned seed = 3;
   for (auto form : {ictl::StiffnessForm::sp_sd, ictl::StiffnessForm::spd}) {
-    ictl::SaturatingStiffnessController<ictl::Rotradi<>>::Gains g;
-    g.form = form;
-    g.K_P = Vec3(10550, 10550, 1250);
-    g.K_D = Vec3(100, 100, 370);
-    g.T = Vec3(50, 150, 15);
-    g.rule = ictl::DesignRule::remark2;
-    const ictl::SaturatingStiffnessController<ictl::Rotradi<>> rot(
-        ictl::Rotradi<>(), g, {Sat(22.5, 25), Sat(18, 20), Sat(57.15, 63.5)},
-        {SatD(3), SatD(3), SatD(32)});
-    random_steps(rot, {}, g.T, 3, kRandomInputs / 8);
-    ictl::SaturatingStiffnessController<ictl::Scara<>>::Gains gs;
-    gs.form = form;
-    gs.K_P = Vec3(750, 750, 700);
-    gs.K_D = Vec3(150, 150, 1900);
-    gs.T = Vec3(150, 15, 130);
-    gs.rule = ictl::DesignRule::remark2;
-    const ictl::SaturatingStiffnessController<ictl::Scara<>> sca(
-        ictl::Scara<>(), gs, {Sat(22.5, 25), Sat(18, 20), Sat(57.15, 63.5)},
-        {SatD(3), SatD(3), SatD(32)});
-    random_steps(sca, {}, gs.T, 4, kRandomInputs / 8);
+    for (auto s3 :
+         {ictl::scenarios::stiffness_t2_rotradi(), ictl::scenarios::stiffness_t2_scara()}) {
+      s3.form = form;
+      ictl::scenarios::with_loop(s3, [&](const auto& loop, const auto& /*X0*/) {
+        random_steps(loop.controller(), {}, loop.options().torque_limit, seed++, kRandomInputs / 8);
+      });
+    }
   }
 }
 
