@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ictl/ictl.hpp"
+#include "support/rejection.hpp"
 
 namespace {
 
@@ -25,19 +26,10 @@ using Impedance = ictl::AdaptiveImpedanceController<Arm>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "accepted";
-}
-
-#define EXPECT_REJECTED(statement, ...)                                          \
-  do {                                                                           \
-    const std::string msg_ = message_of([&] { static_cast<void>(statement); });  \
-    EXPECT_NE(msg_.find(__VA_ARGS__), std::string::npos) << "message: " << msg_; \
+#define EXPECT_REJECTED(statement, ...)                                                      \
+  do {                                                                                       \
+    const std::string msg_ = ictl_support::rejection([&] { static_cast<void>(statement); }); \
+    EXPECT_NE(msg_.find(__VA_ARGS__), std::string::npos) << "message: " << msg_;             \
   } while (0)
 
 // --- 1. Validation at construction -----------------------------------------------------------
@@ -130,7 +122,7 @@ TEST(Validation, EveryConstructorNamesTheParameterItsValueAndTheCondition) {
   };
   EXPECT_REJECTED(sampled([](auto& ss) { ss.period = -1e-3; }), "period = -0.001 must be > 0");
   EXPECT_REJECTED(sampled([](auto& ss) { ss.substeps = 0; }), "substeps = 0 must be >= 1");
-  EXPECT_EQ(message_of([&] { sampled([](auto&) {}); }), "accepted");
+  EXPECT_EQ(ictl_support::rejection([&] { sampled([](auto&) {}); }), "accepted");
   lo = Loop::Options();
   lo.measured_acceleration = true;
   EXPECT_REJECTED(Loop(Arm(), law, {}, ictl::LissajousPath<double>(s.x_o, s.rho, 3, 2), lo),
@@ -159,7 +151,7 @@ TEST(Validation, ControllerSafetyOptions) {
                     o.theta_k_max(0) = 0.6;
                   }),
                   "theta_k_min[1] = 0.7 must be <= theta_k_max[1] = 0.6");
-  EXPECT_EQ(message_of([&] { make([](auto&) {}); }), "accepted");
+  EXPECT_EQ(ictl_support::rejection([&] { make([](auto&) {}); }), "accepted");
 }
 
 // --- 2. Faulty readings injected into running paper scenarios ----------------------------------

@@ -12,6 +12,7 @@
 #include "ictl/models/rotradi.hpp"
 #include "ictl/models/scara.hpp"
 #include "ictl/scenarios/stiffness.hpp"
+#include "support/rejection.hpp"
 
 namespace {
 
@@ -168,14 +169,7 @@ TEST(SaturatingStiffness, DesignCheckGivesThePapersNumbers) {
   EXPECT_NE(d3.report().find("74.732"), std::string::npos) << d3.report();
 }
 
-std::string rejection(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "accepted";
-}
+using ictl_support::rejection;
 
 TEST(SaturatingStiffness, PaperGainsNeedTheExplicitRemark2OptIn) {
   const ictl::Rotradi<> r;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ictl/saturation/functions.hpp"
+#include "support/rejection.hpp"
 
 namespace {
 
@@ -160,14 +161,7 @@ TEST(Saturation, StrictIncreaseAgainstAShiftedArgument) {
 }
 
 TEST(Saturation, InvalidParametersAreRejectedWithTheirCondition) {
-  auto message = [](const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
+  const auto message = ictl_support::rejection;
   EXPECT_NE(message([] {
               static_cast<void>(LinearTanhSaturation<>(3, 3));
             }).find("needs 0 < L < M, but L = 3 >= M = 3"),

@@ -4,19 +4,9 @@
 // evaluate(), so the loop runs the same law the simulator integrates.
 #pragma once
 
-#include <type_traits>
-#include <utility>
+#include "ictl/core/types.hpp"
 
 namespace ictl {
-
-namespace detail {
-template <class C, class S, class = void>
-struct has_constrain : std::false_type {};
-template <class C, class S>
-struct has_constrain<C, S,
-                     std::void_t<decltype(std::declval<const C&>().constrain(std::declval<S&>()))>>
-    : std::true_type {};
-}  // namespace detail
 
 /// \param controller  any controller with evaluate(measurement, reference, state)
 /// \param measurement this tick's sensor readings

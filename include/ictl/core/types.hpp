@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -51,6 +53,15 @@ struct MeasurementBounds {
 };
 
 namespace detail {
+
+/// True when `t.constrain(s)` is valid for a const T and an S&: a controller (or a closed loop)
+/// with a projection of its state, which ictl::step and ictl::simulate apply after every step.
+template <class T, class S, class = void>
+struct has_constrain : std::false_type {};
+template <class T, class S>
+struct has_constrain<T, S,
+                     std::void_t<decltype(std::declval<const T&>().constrain(std::declval<S&>()))>>
+    : std::true_type {};
 
 // Both checks run on every evaluation of a law: written without branches (and without Eigen's
 // allFinite, which costs ~30 ns on a 19-vector), so the good path pays a few cycles.

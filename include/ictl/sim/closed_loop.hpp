@@ -9,7 +9,6 @@
 
 #include <Eigen/LU>
 
-#include "ictl/controllers/fixed_period.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/io/record.hpp"

@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/sim/rk4.hpp"
 
@@ -83,14 +84,6 @@ template <class System>
 struct has_state_name<System, std::void_t<decltype(std::declval<const System&>().state_name(0))>>
     : std::true_type {};
 
-template <class System, class State, class = void>
-struct has_state_constraint : std::false_type {};
-template <class System, class State>
-struct has_state_constraint<
-    System, State,
-    std::void_t<decltype(std::declval<const System&>().constrain(std::declval<State&>()))>>
-    : std::true_type {};
-
 /// Throws SimulationDiverged if a component of x is not finite or beyond bound; names it when the
 /// system can (ClosedLoop::state_name).
 template <class System, class State>
@@ -129,7 +122,7 @@ State simulate(const System& system, const State& x0, const SimulationSettings& 
       break;
     }
     x = rk4_step(f, t, x, h);
-    if constexpr (detail::has_state_constraint<System, State>::value) {
+    if constexpr (detail::has_constrain<System, State>::value) {
       system.constrain(x);  // e.g. the controller's box of its estimates
     }
   }

@@ -1,0 +1,20 @@
+// The message of the std::invalid_argument that f throws, or "accepted": for the tests of the
+// validation at construction.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace ictl_support {
+
+inline std::string rejection(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+}  // namespace ictl_support
