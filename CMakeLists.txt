@@ -52,10 +52,13 @@ include(CMakePackageConfigHelpers)
 set(ICTL_CMAKE_DIR "${CMAKE_INSTALL_DATADIR}/cmake/ictl")  # header-only: architecture independent
 install(TARGETS ictl EXPORT ictlTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY models/mjcf DESTINATION ${CMAKE_INSTALL_DATADIR}/ictl)  # MuJoCo models
+# Robot description files (MJCF), found by users through ictl_MODEL_DIR / ictl_MJCF_DIR.
+set(ICTL_MODEL_DIR "${CMAKE_INSTALL_DATADIR}/ictl")
+install(DIRECTORY models/mjcf DESTINATION ${ICTL_MODEL_DIR})
 install(EXPORT ictlTargets NAMESPACE ictl:: DESTINATION ${ICTL_CMAKE_DIR})
 configure_package_config_file(cmake/ictlConfig.cmake.in
-  "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake" INSTALL_DESTINATION ${ICTL_CMAKE_DIR})
+  "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake" INSTALL_DESTINATION ${ICTL_CMAKE_DIR}
+  PATH_VARS ICTL_MODEL_DIR)
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ictlConfigVersion.cmake"
   COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake"
@@ -64,7 +67,9 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake"
 configure_file(cmake/ictl.pc.in "${CMAKE_CURRENT_BINARY_DIR}/ictl.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ictl.pc" DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 
-# --- API reference (Doxygen, optional) -----------------------------------------------------------
+# --- API reference (Doxygen) --------------------------------------------------------------------
+# The target always exists; without Doxygen it fails and says how to get it (scripts/test.sh
+# installs it).
 find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)
   configure_file(docs/Doxyfile.in "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
@@ -72,7 +77,10 @@ if(DOXYGEN_FOUND)
                     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
                     COMMENT "API reference into ${CMAKE_CURRENT_BINARY_DIR}/docs/html" VERBATIM)
 else()
-  message(STATUS "ictl: Doxygen not found, no `docs` target (apt-get install doxygen)")
+  add_custom_target(docs
+    COMMAND ${CMAKE_COMMAND} -E echo
+            "ictl: the API reference needs Doxygen: apt-get install doxygen (or run scripts/test.sh), then re-run cmake"
+    COMMAND ${CMAKE_COMMAND} -E false VERBATIM)
 endif()
 
 # --- Project's own programs ----------------------------------------------------------------------

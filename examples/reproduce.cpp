@@ -1,10 +1,7 @@
 // Runs the paper scenarios and writes <out>/<scenario>.csv per the output contract, then prints a
 // short summary of each run. No control math lives here: it picks a scenario, runs it, logs it.
 //
-//   ictl_reproduce [--out DIR] [--step H] [--duration T] [--clip | --no-clip] [--no-friction]
-//                  [--no-coulomb] [--ring-phase RAD] [--potential pd|tanh] [--form sp-sd|spd]
-//                  [--suffix S]
-//                  [all | SCENARIO...]
+//   ictl_reproduce [OPTION...] [all | SCENARIO...]     (ictl_reproduce --help lists the options)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,14 +32,32 @@ struct Options {
   std::optional<ictl::StiffnessForm> form;
   std::optional<double> ring_phase;
   std::optional<std::string> potential;
+  std::optional<Eigen::Vector3d> kp, kd;
 };
 
+constexpr const char* kUsage = R"(usage: ictl_reproduce [OPTION...] [all | SCENARIO...]
+
+  --out DIR             where the CSV files go (default: results)
+  --suffix S            appended to each file name: <scenario>S.csv
+  --step H              integration step [s] (default: the scenario's)
+  --duration T          simulated time [s] (default: the scenario's)
+  --clip | --no-clip    [AI]: apply the torque limits (150, 15) N m to the command, or not (default)
+  --no-friction         [AI]: no friction in the plant
+  --no-coulomb          no Coulomb friction in the plant (the viscous part stays)
+  --ring-phase RAD      [AI] Test 2: phase of the circle (41) (0 as printed)
+  --potential pd|tanh   [AI]: the PD potential (34) (default) or Tanh(P)D (Remark 1)
+  --form sp-sd|spd      [SS]: the SP-SD form (20)-(22) (default) or SPD (23)-(24)
+  --kp KX,KY,KZ         [SS]: the diagonal of K_P instead of the scenario's
+  --kd KX,KY,KZ         [SS]: the diagonal of K_D instead of the scenario's
+  -h, --help            this text
+
+Scenarios: impedance_t1_lissajous impedance_t2_ring impedance_t2_ring_phased
+           stiffness_t1_rotradi stiffness_t1_scara stiffness_t2_rotradi stiffness_t2_scara
+           stiffness_t3a_rotradi stiffness_t3b_rotradi (all, the default, runs every one)
+)";
+
 [[noreturn]] void usage(const char* msg) {
-  std::cerr << "ictl_reproduce: " << msg << "\n"
-            << "usage: ictl_reproduce [--out DIR] [--step H] [--duration T] [--clip|--no-clip]\n"
-            << "                      [--no-friction] [--no-coulomb] [--ring-phase RAD] "
-               "[--potential pd|tanh]\n"
-            << "                      [--suffix S] [all | SCENARIO...]\n";
+  std::cerr << "ictl_reproduce: " << msg << "\n" << kUsage;
   std::exit(2);
 }
 
@@ -51,6 +66,22 @@ double number(const std::string& flag, const char* text) {
   const double v = std::strtod(text, &end);
   if (end == text || *end != '\0' || !std::isfinite(v)) {
     usage((flag + " needs a finite number").c_str());
+  }
+  return v;
+}
+
+// "a,b,c": three finite numbers.
+Eigen::Vector3d triple(const std::string& flag, const char* text) {
+  Eigen::Vector3d v;
+  const char* p = text;
+  for (int i = 0; i < 3; ++i) {
+    char* end = nullptr;
+    v(i) = std::strtod(p, &end);
+    const char want = i < 2 ? ',' : '\0';
+    if (end == p || *end != want || !std::isfinite(v(i))) {
+      usage((flag + " needs three finite numbers, e.g. 1550,1550,1250").c_str());
+    }
+    p = end + 1;
   }
   return v;
 }
@@ -159,6 +190,12 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
 }
 
 void apply(const Options& o, ictl::scenarios::StiffnessScenario& s) {
+  if (o.kp) {
+    s.K_P = *o.kp;
+  }
+  if (o.kd) {
+    s.K_D = *o.kd;
+  }
   if (o.step) {
     s.step = *o.step;
   }
@@ -199,7 +236,8 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   Eigen::Vector3d peak = Eigen::Vector3d::Zero(), xbar_end = Eigen::Vector3d::Zero(),
                   fe_end = Eigen::Vector3d::Zero();
   Eigen::Vector3d residual = Eigen::Vector3d::Zero();
-  double margin = INFINITY, V_rise = 0, V_prev = NAN, fe_max = 0;
+  double margin = INFINITY, V_rise = 0, V_prev = NAN, fe_max = 0, qd_end = 0;
+  double moving_residual = NAN, moving_qd = NAN;
   std::size_t rows = 0, faults = 0;
   std::string design;
 
@@ -230,7 +268,12 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
               sig.output.status == ictl::ControlStatus::non_finite;
     xbar_end = sig.output.xbar;
     fe_end = sig.measurement.fe;
+    qd_end = sig.measurement.qd.norm();
     residual = sig.measurement.fe + ctrl.proportional_action(sig.output.xbar);  // (26) at rest
+    if (s.tracking() && std::abs(sig.t - s.path_end()) < 1e-9) {
+      moving_residual = residual.norm();
+      moving_qd = qd_end;
+    }
   });
   csv.close();
 
@@ -245,7 +288,15 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   std::printf(
       "  final x - x_d = (%.4g, %.4g, %.4g) m, f_e = (%.4g, %.4g, %.4g) N (max |f_e| %.4g N)\n",
       xbar_end(0), xbar_end(1), xbar_end(2), fe_end(0), fe_end(1), fe_end(2), fe_max);
-  std::printf("  final |f_e + s_P(K_P xbar)| = %.3g N (equilibrium (26))\n", residual.norm());
+  if (!std::isnan(moving_residual)) {
+    std::printf(
+        "  at the last waypoint (t = %.4g s, |qd| = %.3g, still moving): |f_e + s_P(K_P xbar)| = "
+        "%.3g N, the damping of the moving arm, not an equilibrium error\n",
+        s.path_end(), moving_qd, moving_residual);
+  }
+  std::printf(
+      "  at t = %.4g s (|qd| = %.3g%s): |f_e + s_P(K_P xbar)| = %.3g N (equilibrium (26))\n",
+      s.duration, qd_end, qd_end < 1e-3 ? ", at rest" : ", NOT at rest", residual.norm());
   if (!s.tracking()) {
     std::printf("  largest increase of V between samples: %.3g\n", V_rise);
   }
@@ -303,8 +354,13 @@ int main(int argc, char** argv) {
       if (*o.potential != "pd" && *o.potential != "tanh") {
         usage("--potential is pd or tanh");
       }
+    } else if (a == "--kp") {
+      o.kp = triple(a, value());
+    } else if (a == "--kd") {
+      o.kd = triple(a, value());
     } else if (a == "-h" || a == "--help") {
-      usage("help");
+      std::cout << kUsage;
+      return 0;
     } else if (!a.empty() && a[0] == '-') {
       usage(("unknown option " + a).c_str());
     } else {

@@ -26,7 +26,8 @@ ictl_test(test_impedance_scenarios)
 
 if(TARGET ictl_reproduce)
   ictl_test(test_output_contract)
-  target_compile_definitions(test_output_contract PRIVATE ICTL_REPRODUCE_EXE="$<TARGET_FILE:ictl_reproduce>")
+  target_compile_definitions(test_output_contract PRIVATE ICTL_REPRODUCE_EXE="$<TARGET_FILE:ictl_reproduce>"
+                             ICTL_REPRODUCE_SOURCE="${PROJECT_SOURCE_DIR}/examples/reproduce.cpp")
   add_dependencies(test_output_contract ictl_reproduce)
 endif()
 

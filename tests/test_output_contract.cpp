@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -150,6 +151,30 @@ TEST_F(OutputContract, BadArgumentsFailWithAMessage) {
             0);
   EXPECT_FALSE(
       fs::exists(dir_ / "bad" / "impedance_t1_lissajous.csv"));  // no complete-looking file
+}
+
+// --help lists every option the program parses (found in its source) and every scenario.
+TEST_F(OutputContract, UsageListsEveryOption) {
+  const fs::path help = dir_.string() + ".help";
+  ASSERT_EQ(std::system((std::string(ICTL_REPRODUCE_EXE) + " --help > " + help.string()).c_str()),
+            0);
+  std::ifstream h(help);
+  const std::string text((std::istreambuf_iterator<char>(h)), std::istreambuf_iterator<char>());
+  fs::remove(help);
+  std::ifstream src(ICTL_REPRODUCE_SOURCE);
+  const std::string code((std::istreambuf_iterator<char>(src)), std::istreambuf_iterator<char>());
+  int options = 0;
+  for (std::size_t at = code.find("a == \"--"); at != std::string::npos;
+       at = code.find("a == \"--", at + 1)) {
+    const std::size_t begin = at + 6;
+    const std::string flag = code.substr(begin, code.find('"', begin) - begin);
+    EXPECT_NE(text.find(flag), std::string::npos) << flag << " is parsed but not in --help";
+    ++options;
+  }
+  EXPECT_GE(options, 12);
+  for (const char* name : {"impedance_t2_ring_phased", "stiffness_t3b_rotradi"}) {
+    EXPECT_NE(text.find(name), std::string::npos) << name;
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "ictl/ictl.hpp"
@@ -127,6 +128,64 @@ TEST(Validation, EveryConstructorNamesTheParameterItsValueAndTheCondition) {
   lo.measured_acceleration = true;
   EXPECT_REJECTED(Loop(Arm(), law, {}, ictl::LissajousPath<double>(s.x_o, s.rho, 3, 2), lo),
                   "measured_acceleration needs a plant without Coulomb friction");
+}
+
+// Every gain without a safe default starts unset; a field the user forgets is rejected by name.
+TEST(Validation, EveryGainLeftUnsetIsRejectedByName) {
+  const auto s = ictl::scenarios::impedance_t1_lissajous();
+  const Impedance::Gains fresh;
+  using Field = std::pair<const char*, std::function<void(Impedance::Gains&)>>;
+  const std::vector<Field> impedance = {
+      {"M_d", [&](auto& g) { g.M_d = fresh.M_d; }},
+      {"B_d", [&](auto& g) { g.B_d = fresh.B_d; }},
+      {"K_d", [&](auto& g) { g.K_d = fresh.K_d; }},
+      {"K_D", [&](auto& g) { g.K_D = fresh.K_D; }},
+      {"Gamma_d", [&](auto& g) { g.Gamma_d = fresh.Gamma_d; }},
+      {"Gamma_k", [&](auto& g) { g.Gamma_k = fresh.Gamma_k; }},
+      {"Lambda_k", [&](auto& g) { g.Lambda_k = fresh.Lambda_k; }},
+      {"lambda", [&](auto& g) { g.lambda = fresh.lambda; }},
+      {"lambda_a", [&](auto& g) { g.lambda_a = fresh.lambda_a; }},
+  };
+  for (const auto& [name, forget] : impedance) {
+    Impedance::Gains g = s.gains;
+    forget(g);
+    EXPECT_REJECTED(Impedance(ictl::PdPotential<double, 2>(s.K_P), g, s.theta_d0, s.theta_k0),
+                    std::string(name) + " was not set");
+  }
+  EXPECT_REJECTED(Impedance(ictl::PdPotential<double, 2>(s.K_P), fresh, s.theta_d0, s.theta_k0),
+                  "M_d was not set");
+
+  using Sat = ictl::LinearTanhSaturation<double>;
+  using SatD = ictl::HardSaturation<double>;
+  using Stiffness = ictl::SaturatingStiffnessController<ictl::Scara<>>;
+  const Stiffness::Gains unset;
+  Stiffness::Gains paper;
+  paper.K_P = Vec3(750, 750, 700);
+  paper.K_D = Vec3(150, 150, 1900);
+  paper.T = Vec3(150, 15, 130);
+  paper.rule = ictl::DesignRule::remark2;
+  auto build = [&](const Stiffness::Gains& g) {
+    return Stiffness(ictl::Scara<>(), g, {Sat(22.5, 25), Sat(18, 20), Sat(57.15, 63.5)},
+                     {SatD(3), SatD(3), SatD(32)});
+  };
+  EXPECT_EQ(ictl_support::rejection([&] { build(paper); }), "accepted");
+  using StiffnessField = std::pair<const char*, std::function<void(Stiffness::Gains&)>>;
+  const std::vector<StiffnessField> stiffness = {
+      {"K_P", [&](auto& g) { g.K_P = unset.K_P; }},
+      {"K_D", [&](auto& g) { g.K_D = unset.K_D; }},
+      {"T", [&](auto& g) { g.T = unset.T; }},
+  };
+  for (const auto& [name, forget] : stiffness) {
+    Stiffness::Gains g = paper;
+    forget(g);
+    EXPECT_REJECTED(build(g), std::string(name) + " was not set");
+  }
+  // The fields with a default keep a safe one: SP-SD, and the guaranteed reading of (19), which
+  // rejects the paper's gains (they need the Remark 2 opt-in).
+  Stiffness::Gains defaults = paper;
+  defaults.rule = unset.rule;
+  EXPECT_EQ(unset.form, ictl::StiffnessForm::sp_sd);
+  EXPECT_REJECTED(build(defaults), "do not guarantee |u_i| < T_i");
 }
 
 TEST(Validation, ControllerSafetyOptions) {

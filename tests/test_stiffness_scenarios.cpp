@@ -203,6 +203,29 @@ TEST(StiffnessTest2, ErrorsAsThePaperDescribes) {
   }
 }
 
+TEST(StiffnessTest2, TheHoldEndsAtRestAtTheEquilibrium26) {
+  // When x_d reaches its last waypoint the arm still moves, and f_e + s_P(K_P xbar) is the
+  // damping force (measured 2.12 N at |qd| = 0.053 rad/s); after the 2 s hold it is at rest and
+  // (26) holds (measured 1.4e-3 N at |qd| = 8.9e-6 rad/s, Test 3b 1.7e-3 N).
+  for (const auto& s :
+       {ictl::scenarios::stiffness_t2_rotradi(), ictl::scenarios::stiffness_t3b_rotradi()}) {
+    const auto& tr = trace(s);
+    ASSERT_GE(s.duration - s.path_end(), 1.0) << s.name;
+    const auto at_end_of_path =
+        std::find_if(tr.begin(), tr.end(), [&](const Sample& k) { return k.t >= s.path_end(); });
+    ASSERT_NE(at_end_of_path, tr.end());
+    EXPECT_GT(at_end_of_path->qd.norm(), 1e-2) << s.name;
+    EXPECT_GT((at_end_of_path->fe + at_end_of_path->sP).norm(), 1.0) << s.name;
+    const Sample& rest = tr.back();
+    std::printf("%s: at %.0f s |qd| = %.3g, residual %.3g N; at %.0f s |qd| = %.3g, %.3g N\n",
+                s.name.c_str(), at_end_of_path->t, at_end_of_path->qd.norm(),
+                (at_end_of_path->fe + at_end_of_path->sP).norm(), rest.t, rest.qd.norm(),
+                (rest.fe + rest.sP).norm());
+    EXPECT_LT(rest.qd.norm(), 1e-4) << s.name;
+    EXPECT_LT((rest.fe + rest.sP).norm(), 1e-2) << s.name;
+  }
+}
+
 TEST(StiffnessTest3a, StaysFiniteAndBoundedThroughTheNearSingularStart) {
   // q(0) = [-5, 55, -85] deg, |det J| = 0.029 (0.16 at best). Measured: |det J| >= 0.027 along the
   // run, lateral position errors <= 1.7 mm after the first second (0.36 mm in Test 2, away from the

@@ -109,18 +109,26 @@ enum class AccelerationSource {
   measured   ///< Measurement::qdd, as the proof of Proposition 1 assumes
 };
 
-/// Gains of the adaptive impedance law. Diagonal gain matrices are given by their diagonals.
+/// Gains of the adaptive impedance law. Diagonal gain matrices are given by their diagonals. None
+/// has a default: each starts unset (NaN) and the controller rejects it ("K_D was not set").
 template <typename Scalar, int M, int R, int P>
 struct AdaptiveImpedanceGains {
-  Vector<Scalar, M> M_d;       ///< desired inertia of (11), also the weight of (17)-(19)
-  Vector<Scalar, M> B_d;       ///< desired damping of (11)
-  Vector<Scalar, M> K_d;       ///< desired stiffness of (11)
-  Vector<Scalar, M> K_D;       ///< derivative gain of (19)
-  Vector<Scalar, P> Gamma_d;   ///< adaptation gain of (17)
-  Vector<Scalar, R> Gamma_k;   ///< adaptation gain of (18)
-  Vector<Scalar, M> Lambda_k;  ///< weight of the kinematic prediction error in (18)
-  Scalar lambda{};             ///< cut-off of the filters (5) [rad/s]
-  Scalar lambda_a{};           ///< time constant of the acceleration filter [s]
+  /// desired inertia of (11), also the weight of (17)-(19)
+  Vector<Scalar, M> M_d = Vector<Scalar, M>::Constant(detail::unset<Scalar>());
+  /// desired damping of (11)
+  Vector<Scalar, M> B_d = Vector<Scalar, M>::Constant(detail::unset<Scalar>());
+  /// desired stiffness of (11)
+  Vector<Scalar, M> K_d = Vector<Scalar, M>::Constant(detail::unset<Scalar>());
+  /// derivative gain of (19)
+  Vector<Scalar, M> K_D = Vector<Scalar, M>::Constant(detail::unset<Scalar>());
+  /// adaptation gain of (17)
+  Vector<Scalar, P> Gamma_d = Vector<Scalar, P>::Constant(detail::unset<Scalar>());
+  /// adaptation gain of (18)
+  Vector<Scalar, R> Gamma_k = Vector<Scalar, R>::Constant(detail::unset<Scalar>());
+  /// weight of the kinematic prediction error in (18)
+  Vector<Scalar, M> Lambda_k = Vector<Scalar, M>::Constant(detail::unset<Scalar>());
+  Scalar lambda = detail::unset<Scalar>();    ///< cut-off of the filters (5) [rad/s]
+  Scalar lambda_a = detail::unset<Scalar>();  ///< time constant of the acceleration filter [s]
 };
 
 /// Safety and adaptation options of the adaptive impedance law; the defaults change nothing of the
@@ -434,7 +442,9 @@ class AdaptiveImpedanceController {
     detail::require_positive_diagonal(where, "Gamma_d", gains_.Gamma_d);
     detail::require_positive_diagonal(where, "Gamma_k", gains_.Gamma_k);
     detail::require_positive_diagonal(where, "Lambda_k", gains_.Lambda_k);
+    detail::require_set(where, "lambda", gains_.lambda);
     detail::require_positive(where, "lambda", gains_.lambda);
+    detail::require_set(where, "lambda_a", gains_.lambda_a);
     detail::require_positive(where, "lambda_a", gains_.lambda_a);
     for (int i = 0; i < M; ++i) {
       const Scalar bound = std::sqrt(Scalar(4) * gains_.K_d(i) * gains_.M_d(i));

@@ -101,11 +101,13 @@ class SaturatingStiffnessController {
   using MeasurementType = Measurement<Scalar, N, M>;
   using Reference = TaskReference<Scalar, M>;
 
+  /// K_P, K_D and T have no default: they start unset (NaN) and the controller rejects them ("K_D
+  /// was not set"). The form defaults to SP-SD and the rule to the guaranteed reading of (19).
   struct Gains {
     StiffnessForm form = StiffnessForm::sp_sd;
-    TaskVector K_P;  ///< diagonal of K_P [N/m]
-    TaskVector K_D;  ///< diagonal of K_D [N s/m]
-    JointVector T;   ///< actuator limits T_i of (2) [N m or N]
+    TaskVector K_P = TaskVector::Constant(detail::unset<Scalar>());  ///< diagonal of K_P [N/m]
+    TaskVector K_D = TaskVector::Constant(detail::unset<Scalar>());  ///< diagonal of K_D [N s/m]
+    JointVector T = JointVector::Constant(detail::unset<Scalar>());  ///< limits T_i of (2)
     DesignRule rule = DesignRule::sufficient;
     /// Readings beyond these are faults (docs/reliability.md).
     MeasurementBounds<Scalar> bounds{};
@@ -158,6 +160,7 @@ class SaturatingStiffnessController {
   const Gains& gains() const { return gains_; }
   const SaturationDesign<Scalar, N>& design() const { return design_; }
   const std::array<SatP, M>& s_P() const { return s_P_; }
+  const std::array<SatD, M>& s_D() const { return s_D_; }
 
   State initial_state(const MeasurementType& /*m*/) const { return State(); }
 

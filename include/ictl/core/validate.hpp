@@ -20,6 +20,21 @@ template <typename... Parts>
   throw std::invalid_argument(os.str());
 }
 
+/// The value of a gain or bound that has no safe default: NaN, which every check below rejects as
+/// "was not set". A user's forgotten field can then never pass for a value.
+template <typename Scalar>
+constexpr Scalar unset() {
+  return std::numeric_limits<Scalar>::quiet_NaN();
+}
+
+/// A scalar field that defaults to unset(): rejected by name when left so.
+template <typename Scalar>
+void require_set(const char* where, const char* name, Scalar value) {
+  if (std::isnan(static_cast<double>(value))) {
+    fail(where, ": ", name, " was not set (it is NaN)");
+  }
+}
+
 template <typename Scalar>
 void require_finite(const char* where, const char* name, Scalar value) {
   if (!std::isfinite(static_cast<double>(value))) {
@@ -43,9 +58,12 @@ void require_non_negative(const char* where, const char* name, Scalar value) {
   }
 }
 
-/// Every entry finite.
+/// Every entry finite; a vector of NaN (the unset() default) is reported as not set.
 template <typename Derived>
 void require_all_finite(const char* where, const char* name, const Eigen::MatrixBase<Derived>& v) {
+  if (v.size() > 0 && v.array().isNaN().all()) {
+    fail(where, ": ", name, " was not set (it is NaN)");
+  }
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(static_cast<double>(v(i)))) {
       fail(where, ": ", name, "[", i + 1, "] = ", v(i), " must be finite");
@@ -70,6 +88,9 @@ void require_positive_diagonal(const char* where, const char* name,
 template <typename Derived>
 void require_all_non_negative(const char* where, const char* name,
                               const Eigen::MatrixBase<Derived>& v) {
+  if (v.size() > 0 && v.array().isNaN().all()) {
+    fail(where, ": ", name, " was not set (it is NaN)");
+  }
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (std::isnan(static_cast<double>(v(i))) || !(v(i) >= 0)) {
       fail(where, ": ", name, "[", i + 1, "] = ", v(i), " must be >= 0");

@@ -76,6 +76,8 @@ class Scara {
   const Parameters& parameters() const { return theta_; }
   const Friction& friction() const { return friction_; }
   Scalar z0() const { return z0_; }
+  Scalar link_length() const { return l_; }
+  Scalar gravity_acceleration() const { return gravity_; }
 
   static Trig trig(const JointVector& q) {
     const auto p = detail::angle_pair(q(0), q(1));

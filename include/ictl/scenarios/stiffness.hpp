@@ -47,10 +47,21 @@ struct StiffnessScenario {
   double k_e = 10000.0;
 
   double duration = 5.0;
+  /// Tests 2-3: how long the last waypoint is held after the path ends (unstated; long enough for
+  /// the arm to come to rest, so the equilibrium (26) can be read off at rest).
+  double hold = 2.0;
   double step = 1e-4;
   bool coulomb_friction = true;  ///< the SCARA's Coulomb levels in the plant (ROTRADI has none)
 
   bool tracking() const { return !waypoints.empty(); }
+  /// When x_d reaches its last waypoint (0 for a set point).
+  double path_end() const {
+    double t = 0;
+    for (double d : durations) {
+      t += d;
+    }
+    return t;
+  }
 };
 
 namespace detail {
@@ -101,7 +112,7 @@ inline void test2_path(StiffnessScenario& s, const Eigen::Vector3d& start,
   s.durations = {1.0, 5.0, 5.0};
   s.desired = s.waypoints.back();
   place_surface_between(s, start, s.waypoints.front());
-  s.duration = 11.0;
+  s.duration = 11.0 + s.hold;
 }
 
 }  // namespace detail

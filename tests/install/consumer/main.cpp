@@ -1,9 +1,14 @@
 #include <cstdio>
 #include <exception>
+#include <fstream>
 
 #include <ictl/ictl.hpp>
 
 int main() try {
+  if (!std::ifstream(ICTL_MJCF_DIR "/scara.xml")) {
+    std::fprintf(stderr, "no scara.xml in ictl_MJCF_DIR = %s\n", ICTL_MJCF_DIR);
+    return 1;
+  }
   using Arm = ictl::TwoLinkArm<double>;
   const auto s = ictl::scenarios::impedance_t1_lissajous();
   const ictl::AdaptiveImpedanceController<Arm> law(ictl::PdPotential<double, 2>(s.K_P), s.gains,
