@@ -120,7 +120,7 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   const double tail_start = s.duration - 1.0;  // summary window: the last second
   double xi_tail = 0, xt_tail = 0, u_peak1 = 0, u_peak2 = 0, tau_peak1 = 0, tau_peak2 = 0;
   double fe_min = INFINITY, fe_max = 0, V0 = 0, Vend = 0;
-  std::size_t contact = 0, rows = 0, faults = 0, damped = 0;
+  std::size_t contact = 0, rows = 0, faults = 0, damped = 0, indefinite = 0;
   ictl::Vector<double, 5> thd{};
   ictl::Vector<double, 2> thk{};
 
@@ -145,6 +145,7 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
     tau_peak1 = std::max(tau_peak1, std::abs(sig.tau(0)));
     tau_peak2 = std::max(tau_peak2, std::abs(sig.tau(1)));
     damped += sig.output.status == ictl::ControlStatus::singular_jacobian;
+    indefinite += !sig.output.inertia_estimate_positive;
     faults += sig.output.status == ictl::ControlStatus::invalid_measurement ||
               sig.output.status == ictl::ControlStatus::non_finite;
     const double fe = sig.measurement.fe.norm();
@@ -186,6 +187,8 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   if (faults) {
     std::printf("  controller faults (safe command, state held): %zu samples\n", faults);
   }
+  std::printf("  M(q, theta_d^) not positive definite: %zu samples%s\n", indefinite,
+              indefinite ? " (the estimates stopped being physical)" : "");
   std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
 }
 

@@ -236,3 +236,50 @@ TEST(AdaptiveImpedance, SingularEstimatedJacobianGivesAFaultNotANan) {
 }
 
 }  // namespace
+
+namespace {
+
+// Estimates that stopped being physical are reported; the command changes only on opt-in, and then
+// by exactly delta_M of (25).
+TEST(AdaptiveImpedance, ReportsAnIndefiniteInertiaEstimate) {
+  const auto s = ictl::scenarios::impedance_t1_lissajous();
+  ictl::Measurement<double, 2, 2> m;
+  m.q = Vec2(0.3, 1.1);
+  m.qd = Vec2(0.4, -0.7);
+  m.x = Arm::position(Arm::trig(m.q), Arm::table1_kinematics());
+  ictl::TaskReference<double, 2> ref;
+  ref.x = m.x + Vec2(0.01, -0.02);
+  for (const bool drop : {false, true}) {
+    Controller::Options o;
+    o.drop_indefinite_inertia = drop;
+    const Controller law(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                         ictl::AccelerationSource::filtered, o);
+    Controller::State st = law.initial_state(m);
+    st.v_a() = Vec2(0.1, -0.3);  // alpha != 0, so delta_M qdd is not zero
+    const auto good = law.evaluate(m, ref, st);
+    EXPECT_TRUE(good.inertia_estimate_positive);
+
+    // theta_d3 (theta_d1 - theta_d3) < theta_d2^2: det M < 0 at every q2.
+    Controller::State bad = st;
+    bad.theta_d_hat() << 0.1, 0.5, 0.2, 30.0, 1.0;
+    ASSERT_LT(Arm::inertia(Arm::trig(m.q), bad.theta_d_hat()).determinant(), 0);
+    const auto out = law.evaluate(m, ref, bad);
+    EXPECT_FALSE(out.inertia_estimate_positive);
+    EXPECT_EQ(out.status, ictl::ControlStatus::ok);
+    const Arm::JointMatrix delta_M =
+        Arm::inertia(Arm::trig(m.q), bad.theta_d_hat()) - Arm::inertia(Arm::trig(m.q), s.theta_d0);
+    // The law as written, recomputed from its own pieces: dropping delta_M differs by it exactly.
+    Controller::Options keep;
+    const Controller as_written(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                                ictl::AccelerationSource::filtered, keep);
+    const Vec2 u_law = as_written.evaluate(m, ref, bad).u;
+    if (drop) {
+      EXPECT_LT((out.u - (u_law - delta_M * out.qdd_used)).norm(), 1e-9 * u_law.norm());
+      EXPECT_GT((out.u - u_law).norm(), 1e-3);
+    } else {
+      EXPECT_EQ(out.u, u_law);
+    }
+  }
+}
+
+}  // namespace

@@ -152,6 +152,10 @@ struct AdaptiveImpedanceOptions {
       Vector<Scalar, R>::Constant(-std::numeric_limits<Scalar>::infinity());
   Vector<Scalar, R> theta_k_max =
       Vector<Scalar, R>::Constant(std::numeric_limits<Scalar>::infinity());
+  /// When M(q, theta_d^) is not positive definite (Output::inertia_estimate_positive is false):
+  /// false, the law as written (the output reports it); true, delta_M of (25) is dropped for that
+  /// evaluation, i.e. M^ is replaced by M0^, which validation keeps positive definite.
+  bool drop_indefinite_inertia = false;
 };
 
 /// The adaptive impedance controller of [AI], for any model providing the parameterised kinematics,
@@ -188,6 +192,9 @@ class AdaptiveImpedanceController {
     TaskVector zeta = TaskVector::Zero();        ///< zeta^, estimate of d/dt xi~
     JointVector qdd_used = JointVector::Zero();  ///< alpha or the measured qdd
     ControlStatus status = ControlStatus::ok;
+    /// M(q, theta_d^) positive definite at this q: false when the estimates stopped being
+    /// physical (a large Gamma_d can do that); see Options::drop_indefinite_inertia.
+    bool inertia_estimate_positive = true;
   };
 
   /// \param potential U_P of (19): PdPotential (34) or TanhPotential (Remark 1)
@@ -297,9 +304,13 @@ class AdaptiveImpedanceController {
 
     // (16) with delta_M of (25); J^-1 damped near a singularity.
     const JointMatrix Mh = Model::inertia(trig, thd);
+    out.inertia_estimate_positive = positive_definite(Mh);
+    const bool drop_delta_M = options_.drop_indefinite_inertia & !out.inertia_estimate_positive;
     out.u = M0 * inverse_times(Jh, TaskVector(a - Jhdot_qd), out.status) +
-            Model::coriolis(trig, m.qd, thd) + Model::gravity(trig, thd) + Jh.transpose() * m.fe +
-            (Mh - M0) * out.qdd_used;
+            Model::coriolis(trig, m.qd, thd) + Model::gravity(trig, thd) + Jh.transpose() * m.fe;
+    if (!drop_delta_M) {
+      out.u += (Mh - M0) * out.qdd_used;
+    }
 
     State& d = out.state_dot;
     d.theta_d_hat() = thd_dot;
@@ -342,6 +353,7 @@ class AdaptiveImpedanceController {
     row.add("xfe", s.x_fe());
     row.add("alpha", out.qdd_used);
     row.add("status", static_cast<double>(static_cast<int>(out.status)));
+    row.add("Mh_pd", out.inertia_estimate_positive ? 1.0 : 0.0);
   }
 
   /// V of (31), given an evaluation at state s and the true parameters (for analysis and tests).
@@ -416,6 +428,16 @@ class AdaptiveImpedanceController {
     const Scalar mu2 = (Scalar(1) - ratio * ratio) * eps * eps * F;
     const JointMatrix A = J.transpose() * J + mu2 * JointMatrix::Identity();
     return A.ldlt().solve(J.transpose() * v);
+  }
+
+  // Symmetric A positive definite: leading minors for 2 x 2, a Cholesky factorisation otherwise.
+  static bool positive_definite(const JointMatrix& A) {
+    if constexpr (N == 2) {
+      return (A(0, 0) > 0) & (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0) > 0);
+    } else {
+      const Eigen::LLT<JointMatrix> llt(A);
+      return llt.info() == Eigen::Success;
+    }
   }
 
   // |det J| / ||J||_F^2 for 2 x 2 (sigma1 sigma2 / (sigma1^2 + sigma2^2)); sigma_min / sigma_max
