@@ -16,6 +16,7 @@
 
 #include "analysis_columns.hpp"
 #include "ictl/io/csv.hpp"
+#include "ictl/models/inverse_kinematics.hpp"
 #include "ictl/scenarios/impedance.hpp"
 #include "ictl/scenarios/stiffness.hpp"
 
@@ -242,7 +243,7 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   double margin = INFINITY, V_rise = 0, V_prev = NAN, fe_max = 0, qd_end = 0;
   double moving_residual = NAN, moving_qd = NAN;
   std::size_t rows = 0, faults = 0;
-  std::string design;
+  std::string design, accuracy_at_target, accuracy_at_end;
 
   ictl::scenarios::run(s, [&](const auto& loop, const auto& sig) {
     const auto& ctrl = loop.controller();
@@ -257,7 +258,12 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
     ++rows;
     if (design.empty()) {
       design = ctrl.design().report();
+      // The dead band at x_d's configuration (the prediction), reached from q(0).
+      const auto q_d = ictl::inverse_kinematics(loop.plant(), s.desired, sig.measurement.q);
+      accuracy_at_target =
+          q_d ? ctrl.static_accuracy(*q_d).report() : std::string("x_d out of reach");
     }
+    accuracy_at_end = ctrl.static_accuracy(sig.measurement.q).report();
     for (int i = 0; i < 3; ++i) {
       peak(i) = std::max(peak(i), std::abs(sig.output.u(i)));
       margin = std::min(margin, s.T(i) - std::abs(sig.output.u(i)));
@@ -284,6 +290,7 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
               s.step, s.form == ictl::StiffnessForm::sp_sd ? "SP-SD" : "SPD");
   std::printf("  design: %s%s\n", design.c_str(),
               s.rule == ictl::DesignRule::remark2 ? " [scenario opts into Remark 2]" : "");
+  std::printf("  at x_d, %s\n", accuracy_at_target.c_str());
   std::printf(
       "  peak |u| = (%.4g, %.4g, %.4g) against T = (%.4g, %.4g, %.4g): smallest margin %.4g, %s\n",
       peak(0), peak(1), peak(2), s.T(0), s.T(1), s.T(2), margin,
@@ -300,6 +307,7 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   std::printf(
       "  at t = %.4g s (|qd| = %.3g%s): |f_e + s_P(K_P xbar)| = %.3g N (equilibrium (26))\n",
       s.duration, qd_end, qd_end < 1e-3 ? ", at rest" : ", NOT at rest", residual.norm());
+  std::printf("  where the arm ended, %s\n", accuracy_at_end.c_str());
   if (!s.tracking()) {
     std::printf("  largest increase of V between samples: %.3g\n", V_rise);
   }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ictl/controllers/saturating_stiffness.hpp"
+#include "ictl/models/inverse_kinematics.hpp"
 #include "ictl/models/rotradi.hpp"
 #include "ictl/models/scara.hpp"
 #include "ictl/scenarios/stiffness.hpp"
@@ -224,6 +225,136 @@ TEST(SaturatingStiffness, InvalidGainsAndLimitsAreRejected) {
             }).find("T_2 = 50 must exceed the gravity bound B_g2 = 57.74"),
             std::string::npos);
   EXPECT_EQ(make([](auto&) {}), "accepted");
+}
+
+}  // namespace
+
+namespace {
+
+// phi_j = max |r_j| over {r : |(J^T r)_i| <= F_i}: for n = m it is sum_i |(J^-T)_ji| F_i; for
+// n > m no sampled feasible r exceeds it and some come close (it is attained at a vertex).
+TEST(StaticAccuracy, FrictionResidualBoundIsTheExtentOfThePolytope) {
+  std::mt19937 gen(5);
+  std::normal_distribution<double> n01;
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int k = 0; k < 50; ++k) {
+    Eigen::Matrix3d J;
+    for (int i = 0; i < 9; ++i) {
+      J(i) = n01(gen);
+    }
+    const Vec3 F(unit(gen), unit(gen), unit(gen));
+    const Vec3 phi = ictl::friction_residual_bound<double, 3, 3>(J, F);
+    const Vec3 closed = J.transpose().inverse().cwiseAbs() * F;
+    EXPECT_LT((phi - closed).norm(), 1e-9 * closed.norm()) << k;
+  }
+  for (int k = 0; k < 20; ++k) {
+    Eigen::Matrix<double, 3, 7> J;
+    for (int i = 0; i < 21; ++i) {
+      J(i) = n01(gen);
+    }
+    Eigen::Matrix<double, 7, 1> F;
+    for (int i = 0; i < 7; ++i) {
+      F(i) = unit(gen) + 0.1;
+    }
+    const Vec3 phi = ictl::friction_residual_bound<double, 7, 3>(J, F);
+    Vec3 seen = Vec3::Zero();
+    for (int s = 0; s < 20000; ++s) {  // rejection sampling in the box of phi
+      const Vec3 r =
+          phi.cwiseProduct(Vec3(2 * unit(gen) - 1, 2 * unit(gen) - 1, 2 * unit(gen) - 1));
+      if (((J.transpose() * r).cwiseAbs().array() <= F.array()).all()) {
+        seen = seen.cwiseMax(r.cwiseAbs());
+      }
+    }
+    // Beyond phi nothing is feasible: scaled past it, the extreme vertex leaves the polytope.
+    EXPECT_TRUE((seen.array() <= phi.array()).all()) << k;
+    EXPECT_TRUE((seen.array() >= 0.5 * phi.array()).all())
+        << k << ": " << seen.transpose() << " vs " << phi.transpose();
+  }
+  // A singular J leaves the polytope unbounded.
+  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+  S(2, 2) = 0;
+  EXPECT_TRUE(std::isinf(ictl::friction_residual_bound<double, 3, 3>(S, Vec3(1, 1, 1))(2)));
+}
+
+// [SS]'s SCARA against its Coulomb friction: the dead band predicted at x_d's configuration and at
+// where the arm came to rest contains where Test 2 stops, and is not grossly larger (factor 2).
+TEST(StaticAccuracy, PredictsWhereFrictionStopsTheScara) {
+  struct End {
+    Vec3 q, xbar, residual;
+    double qd = 0;
+  };
+  auto run = [](const ictl::scenarios::StiffnessScenario& s) {
+    End e;
+    ictl::scenarios::run(s, [&](const auto& loop, const auto& sig) {
+      e.q = sig.measurement.q;
+      e.qd = sig.measurement.qd.norm();
+      e.xbar = sig.output.xbar;
+      e.residual = sig.measurement.fe + loop.controller().proportional_action(sig.output.xbar);
+    });
+    return e;
+  };
+  auto law = [](const ictl::scenarios::StiffnessScenario& s) {
+    typename Law<ictl::Scara<>>::Gains g = gains<ictl::Scara<>>(s.form, s.T, s.rule);
+    g.K_P = s.K_P;
+    g.K_D = s.K_D;
+    return Law<ictl::Scara<>>(ictl::Scara<>(), g, sp(s.M_P), sd(s.M_D));
+  };
+
+  // The paper's gains: joint 1's 6.571 N m holds the arm 22.6 mm short in x (y and z in contact
+  // or near 0). Measured: band 22.5 mm at x_d, 22.7 mm at rest; |xbar_x| = 22.6 mm.
+  const auto paper = ictl::scenarios::stiffness_t2_scara();
+  const End e = run(paper);
+  ASSERT_LT(e.qd, 1e-4);
+  const auto l = law(paper);
+  const auto q_d = ictl::inverse_kinematics(ictl::Scara<>(), paper.desired, e.q);
+  ASSERT_TRUE(q_d.has_value());
+  const auto at_target = l.static_accuracy(*q_d);
+  const auto at_rest = l.static_accuracy(e.q);
+  std::printf(
+      "paper gains: |xbar| = (%.4g, %.4g) m; band at x_d (%.4g, %.4g), at rest (%.4g, %.4g)\n",
+      std::abs(e.xbar(0)), std::abs(e.xbar(1)), at_target.position(0), at_target.position(1),
+      at_rest.position(0), at_rest.position(1));
+  for (int j = 0; j < 3; ++j) {  // the identity at rest: the residual lies inside the band
+    EXPECT_LE(std::abs(e.residual(j)), at_rest.force(j) + 1e-6) << j;  // + viscous at |qd| < 1e-4
+  }
+  EXPECT_LE(std::abs(e.xbar(0)), at_rest.position(0));  // x is free: the position band applies
+  EXPECT_GT(std::abs(e.xbar(0)), 0.5 * at_target.position(0));
+  EXPECT_FALSE(at_target.within_tolerance());  // 1 mm: the report warns
+  EXPECT_NE(at_target.report().find("WARNING"), std::string::npos);
+
+  // Bounds lowered until (22) holds (x 0.3): the saturated action sigma_P1 <= 7.5 N cannot move
+  // joint 1 at all (phi_1 = 17 N), so the band along x is unbounded and the arm stays put in x
+  // while x_d travels 6 cm; y stops inside its band.
+  auto lowered = paper;
+  lowered.M_P *= 0.3;
+  lowered.M_D *= 0.3;
+  lowered.rule = ictl::DesignRule::sufficient;
+  const End f = run(lowered);
+  ASSERT_LT(f.qd, 1e-4);
+  const auto ll = law(lowered);
+  ASSERT_TRUE(ll.design().sufficient());
+  const auto band = ll.static_accuracy(f.q);
+  std::printf(
+      "lowered: |xbar| = (%.4g, %.4g) m, residual (%.3g, %.3g, %.3g) N; phi = (%.3g, %.3g, "
+      "%.3g) N\n",
+      std::abs(f.xbar(0)), std::abs(f.xbar(1)), f.residual(0), f.residual(1), f.residual(2),
+      band.force(0), band.force(1), band.force(2));
+  EXPECT_TRUE(std::isinf(band.position(0)));
+  EXPECT_GT(band.force(0), lowered.M_P(0));
+  EXPECT_NEAR(std::abs(f.xbar(0)), 0.06, 1e-3);  // all of the path's x travel undone
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LE(std::abs(f.residual(j)), band.force(j) + 1e-6) << j;
+  }
+  EXPECT_GT(std::abs(f.residual(1)), 0.5 * band.force(1));
+  EXPECT_NE(band.report().find("cannot overcome the friction"), std::string::npos);
+
+  // ROTRADI has no Coulomb friction: no dead band.
+  const auto r = ictl::scenarios::stiffness_t2_rotradi();
+  typename Law<ictl::Rotradi<>>::Gains rg = gains<ictl::Rotradi<>>(r.form, r.T, r.rule);
+  rg.K_P = r.K_P;
+  const Law<ictl::Rotradi<>> rl(ictl::Rotradi<>(), rg, sp(r.M_P), sd(r.M_D));
+  EXPECT_EQ(rl.static_accuracy(r.q0).position, Vec3::Zero());
+  EXPECT_TRUE(rl.static_accuracy(r.q0).within_tolerance());
 }
 
 }  // namespace

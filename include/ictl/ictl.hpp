@@ -7,6 +7,7 @@
 #include "ictl/core/types.hpp"
 
 #include "ictl/models/friction.hpp"
+#include "ictl/models/inverse_kinematics.hpp"
 #include "ictl/models/rotradi.hpp"
 #include "ictl/models/scara.hpp"
 #include "ictl/models/two_link_arm.hpp"
@@ -17,6 +18,7 @@
 #include "ictl/controllers/fixed_period.hpp"
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/controllers/saturating_stiffness.hpp"
+#include "ictl/controllers/stiffness_design.hpp"
 
 #include "ictl/environment/free_space.hpp"
 #include "ictl/environment/plane.hpp"

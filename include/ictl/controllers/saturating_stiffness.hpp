@@ -16,72 +16,18 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
 #include <Eigen/LU>
 
+#include "ictl/controllers/stiffness_design.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/saturation/functions.hpp"
 
 namespace ictl {
-
-enum class StiffnessForm {
-  sp_sd,  ///< (20): s_d = s_D(K_D xd)
-  spd     ///< (23): s_d = s_P(K_P xbar + K_D xd) - s_P(K_P xbar)
-};
-
-/// Which reading of the bound u_M a controller must meet.
-enum class DesignRule {
-  sufficient,  ///< u_M = min_i (T_i - B_gi)/B_Ji, (19): |u_i| < T_i guaranteed
-  remark2      ///< u_M = max_i (T_i - B_gi)/B_Ji, as [SS] Test 3b reads Remark 2: not guaranteed
-};
-
-/// The design check of (19) with (22) or (24), in both readings.
-template <typename Scalar, int N>
-struct SaturationDesign {
-  Vector<Scalar, N> headroom;  ///< (T_i - B_gi)/B_Ji
-  Scalar u_M = 0;              ///< (19): the smallest headroom
-  Scalar u_M_remark2 = 0;      ///< the largest headroom
-  Scalar demand = 0;           ///< sqrt(sum (M_Pj + M_Dj)^2), (22), or sqrt(sum M_Pj^2), (24)
-  StiffnessForm form = StiffnessForm::sp_sd;
-
-  bool sufficient() const { return demand < u_M; }
-  bool remark2() const { return demand < u_M_remark2; }
-
-  std::string report() const {
-    std::ostringstream os;
-    os.precision(5);
-    os << (form == StiffnessForm::sp_sd ? "(22) sqrt(sum (M_Pj + M_Dj)^2) = "
-                                        : "(24) sqrt(sum M_Pj^2) = ")
-       << demand << "; (T_i - B_gi)/B_Ji = (";
-    for (int i = 0; i < N; ++i) {
-      os << (i ? ", " : "") << headroom(i);
-    }
-    os << "); against u_M = min = " << u_M << " (19): " << (sufficient() ? "holds" : "fails")
-       << "; against the largest, " << u_M_remark2
-       << " (Remark 2): " << (remark2() ? "holds" : "fails");
-    return os.str();
-  }
-};
-
-/// Computes the design check from the limits T, the bounds B_g (Property 1) and B_J (Property 2)
-/// and the saturation bounds M_P, M_D (M_D unused for SPD).
-template <typename Scalar, int N, int M>
-SaturationDesign<Scalar, N> saturation_design(const Vector<Scalar, N>& T,
-                                              const Vector<Scalar, N>& B_g,
-                                              const Vector<Scalar, N>& B_J,
-                                              const Vector<Scalar, M>& M_P,
-                                              const Vector<Scalar, M>& M_D, StiffnessForm form) {
-  SaturationDesign<Scalar, N> d;
-  d.form = form;
-  d.headroom = (T - B_g).cwiseQuotient(B_J);
-  d.u_M = d.headroom.minCoeff();
-  d.u_M_remark2 = d.headroom.maxCoeff();
-  d.demand = form == StiffnessForm::sp_sd ? (M_P + M_D).norm() : M_P.norm();
-  return d;
-}
 
 /// The controller of [SS] for any model with position, jacobian, gravity, gravity_bound and
 /// jacobian_bound (ictl::Rotradi, ictl::Scara). Stateless: kStateSize = 0.
@@ -111,6 +57,8 @@ class SaturatingStiffnessController {
     DesignRule rule = DesignRule::sufficient;
     /// Readings beyond these are faults (docs/reliability.md).
     MeasurementBounds<Scalar> bounds{};
+    /// |xbar_j| the user accepts at rest; static_accuracy() warns beyond it (default 1 mm).
+    TaskVector accuracy_tolerance = TaskVector::Constant(Scalar(1e-3));
   };
 
   struct Output {
@@ -133,6 +81,12 @@ class SaturatingStiffnessController {
     detail::require_positive(where, "bounds.q", gains.bounds.q);
     detail::require_positive(where, "bounds.qd", gains.bounds.qd);
     detail::require_positive(where, "bounds.x", gains.bounds.x);
+    for (int j = 0; j < M; ++j) {
+      if (!(gains.accuracy_tolerance(j) > 0)) {
+        detail::fail(where, ": accuracy_tolerance[", j + 1, "] = ", gains.accuracy_tolerance(j),
+                     " must be > 0 (infinity for none)");
+      }
+    }
     const JointVector B_g = model.gravity_bound();
     const JointVector B_J = model.jacobian_bound();
     for (int i = 0; i < N; ++i) {
@@ -147,7 +101,9 @@ class SaturatingStiffnessController {
       if (gains.rule == DesignRule::sufficient) {
         detail::fail(where,
                      ": the saturation bounds do not guarantee |u_i| < T_i: ", design_.report(),
-                     ". Lower M_P/M_D, or opt into Remark 2 with DesignRule::remark2");
+                     ". Lower M_P/M_D (which also lowers the force against friction: see "
+                     "static_accuracy()), "
+                     "or opt into Remark 2 with DesignRule::remark2");
       }
       if (!design_.remark2()) {
         detail::fail(where,
@@ -163,6 +119,22 @@ class SaturatingStiffnessController {
   const std::array<SatD, M>& s_D() const { return s_D_; }
 
   State initial_state(const MeasurementType& /*m*/) const { return State(); }
+
+  /// The static accuracy of this design at configuration q against the Coulomb levels of the
+  /// model's friction (stiffness_design.hpp), with the tolerance of the gains. For analysis, not
+  /// the real-time path.
+  StaticAccuracy<Scalar, M> static_accuracy(const JointVector& q) const {
+    const auto& f = model_.friction();
+    const JointVector F = f.coulomb_positive().cwiseMax(f.coulomb_negative());
+    StaticAccuracy<Scalar, M> a;
+    a.force = friction_residual_bound<Scalar, N, M>(model_.jacobian(Model::trig(q)), F);
+    for (int j = 0; j < M; ++j) {
+      a.position(j) = a.force(j) < s_P_[j].bound() ? s_P_[j].inverse(a.force(j)) / gains_.K_P(j)
+                                                   : std::numeric_limits<Scalar>::infinity();
+    }
+    a.tolerance = gains_.accuracy_tolerance;
+    return a;
+  }
 
   /// The law. Never throws, never allocates; the command is finite and |u_i| <= T_i whatever the
   /// inputs: by the design's bound when it holds, and by clipping to T_i otherwise (Remark 2).

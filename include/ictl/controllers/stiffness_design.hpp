@@ -1,0 +1,187 @@
+// The design of a saturating stiffness controller of [SS]: the torque bound of (19) with (22) or
+// (24) in both readings, and the static accuracy the design reaches against the plant's static
+// (Coulomb) friction.
+//
+// Static accuracy. At rest (qd = 0) both forms command u = -J^T s_P(K_P xbar) + g, and the plant
+// holds still where friction can balance what is left: with r = f_e + s_P(K_P xbar), the residual
+// of the equilibrium (26), the joint torque -J^T r must lie within the Coulomb levels,
+// |(J^T r)_i| <= F_i. For J of full rank m this is a bounded polytope in r; its extent along each
+// task axis, phi_j = max |r_j| over it, is where friction can hold the arm away from (26). A linear
+// function is largest at a vertex, so phi_j is the largest |r_j| over the feasible vertices
+// (intersections of m of the faces (J^T r)_i = +-F_i); for n = m this is sum_i |(J^-T)_ji| F_i.
+// In free space r = s_P(K_P xbar), so |xbar_j| <= sigma_Pj^-1(phi_j) / k_Pj when phi_j < M_Pj, and
+// friction holds the arm at any error along axis j when phi_j >= M_Pj (the saturated
+// proportional action can never overcome it). The band is a box around the exact polytope (each
+// axis at its extreme), evaluated at one configuration.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "ictl/core/types.hpp"
+#include "ictl/core/validate.hpp"
+
+namespace ictl {
+
+enum class StiffnessForm {
+  sp_sd,  ///< (20): s_d = s_D(K_D xd)
+  spd     ///< (23): s_d = s_P(K_P xbar + K_D xd) - s_P(K_P xbar)
+};
+
+/// Which reading of the bound u_M a controller must meet.
+enum class DesignRule {
+  sufficient,  ///< u_M = min_i (T_i - B_gi)/B_Ji, (19): |u_i| < T_i guaranteed
+  remark2      ///< u_M = max_i (T_i - B_gi)/B_Ji, as [SS] Test 3b reads Remark 2: not guaranteed
+};
+
+/// The design check of (19) with (22) or (24), in both readings.
+template <typename Scalar, int N>
+struct SaturationDesign {
+  Vector<Scalar, N> headroom;  ///< (T_i - B_gi)/B_Ji
+  Scalar u_M = 0;              ///< (19): the smallest headroom
+  Scalar u_M_remark2 = 0;      ///< the largest headroom
+  Scalar demand = 0;           ///< sqrt(sum (M_Pj + M_Dj)^2), (22), or sqrt(sum M_Pj^2), (24)
+  StiffnessForm form = StiffnessForm::sp_sd;
+
+  bool sufficient() const { return demand < u_M; }
+  bool remark2() const { return demand < u_M_remark2; }
+
+  std::string report() const {
+    std::ostringstream os;
+    os.precision(5);
+    os << (form == StiffnessForm::sp_sd ? "(22) sqrt(sum (M_Pj + M_Dj)^2) = "
+                                        : "(24) sqrt(sum M_Pj^2) = ")
+       << demand << "; (T_i - B_gi)/B_Ji = (";
+    for (int i = 0; i < N; ++i) {
+      os << (i ? ", " : "") << headroom(i);
+    }
+    os << "); against u_M = min = " << u_M << " (19): " << (sufficient() ? "holds" : "fails")
+       << "; against the largest, " << u_M_remark2
+       << " (Remark 2): " << (remark2() ? "holds" : "fails");
+    return os.str();
+  }
+};
+
+/// Computes the design check from the limits T, the bounds B_g (Property 1) and B_J (Property 2)
+/// and the saturation bounds M_P, M_D (M_D unused for SPD).
+template <typename Scalar, int N, int M>
+SaturationDesign<Scalar, N> saturation_design(const Vector<Scalar, N>& T,
+                                              const Vector<Scalar, N>& B_g,
+                                              const Vector<Scalar, N>& B_J,
+                                              const Vector<Scalar, M>& M_P,
+                                              const Vector<Scalar, M>& M_D, StiffnessForm form) {
+  SaturationDesign<Scalar, N> d;
+  d.form = form;
+  d.headroom = (T - B_g).cwiseQuotient(B_J);
+  d.u_M = d.headroom.minCoeff();
+  d.u_M_remark2 = d.headroom.maxCoeff();
+  d.demand = form == StiffnessForm::sp_sd ? (M_P + M_D).norm() : M_P.norm();
+  return d;
+}
+
+/// Static accuracy of a stiffness design at one configuration against Coulomb friction (see the
+/// header comment).
+template <typename Scalar, int M>
+struct StaticAccuracy {
+  using TaskVector = Vector<Scalar, M>;
+  /// phi_j: the largest |(f_e + s_P(K_P xbar))_j| that friction can hold [N]; inf at a singular J
+  TaskVector force = TaskVector::Zero();
+  /// the free-space dead band: the largest |xbar_j| friction can hold [m]; inf when phi_j >= M_Pj
+  TaskVector position = TaskVector::Zero();
+  /// the user's tolerance on |xbar_j| (Gains::accuracy_tolerance)
+  TaskVector tolerance = TaskVector::Constant(std::numeric_limits<Scalar>::infinity());
+
+  /// Every axis's dead band within the tolerance.
+  bool within_tolerance() const { return (position.array() <= tolerance.array()).all(); }
+
+  std::string report() const {
+    std::ostringstream os;
+    os.precision(4);
+    os << "static accuracy against Coulomb friction: dead band |x - x_d| <= (";
+    for (int j = 0; j < M; ++j) {
+      os << (j ? ", " : "") << position(j);
+    }
+    os << ") m in free space, residual |f_e + s_P(K_P xbar)| <= (";
+    for (int j = 0; j < M; ++j) {
+      os << (j ? ", " : "") << force(j);
+    }
+    os << ") N";
+    if (!within_tolerance()) {
+      os << "; WARNING: beyond the tolerance (";
+      for (int j = 0; j < M; ++j) {
+        os << (j ? ", " : "") << tolerance(j);
+      }
+      os << ") m on axis";
+      for (int j = 0; j < M; ++j) {
+        if (!(position(j) <= tolerance(j))) {
+          os << " " << j + 1;
+        }
+      }
+      os << (position.allFinite() ? ""
+                                  : " (inf: the saturated proportional action cannot overcome "
+                                    "the friction; raise M_P there)");
+    }
+    return os.str();
+  }
+};
+
+/// phi_j = max |r_j| subject to |(J^T r)_i| <= F_i, by enumerating the vertices of that polytope;
+/// infinite when J has rank < m (the polytope is unbounded).
+template <typename Scalar, int N, int M>
+Vector<Scalar, M> friction_residual_bound(const Matrix<Scalar, M, N>& J,
+                                          const Vector<Scalar, N>& F) {
+  static_assert(N >= M, "a task of more coordinates than joints");
+  using TaskVector = Vector<Scalar, M>;
+  const Eigen::JacobiSVD<Matrix<Scalar, M, N>> svd(J);
+  const auto sv = svd.singularValues();
+  if (!(sv(M - 1) > Scalar(1e-12) * sv(0))) {
+    return TaskVector::Constant(std::numeric_limits<Scalar>::infinity());
+  }
+  const Matrix<Scalar, N, M> A = J.transpose();  // row i: the face normal of joint i
+  TaskVector phi = TaskVector::Zero();
+  std::array<int, M> rows{};
+  for (int j = 0; j < M; ++j) {
+    rows[j] = j;
+  }
+  while (true) {
+    Matrix<Scalar, M, M> As;
+    for (int j = 0; j < M; ++j) {
+      As.row(j) = A.row(rows[j]);
+    }
+    const Eigen::FullPivLU<Matrix<Scalar, M, M>> lu(As);
+    if (lu.isInvertible()) {
+      for (int signs = 0; signs < (1 << M); ++signs) {
+        TaskVector b;
+        for (int j = 0; j < M; ++j) {
+          b(j) = ((signs >> j) & 1 ? Scalar(-1) : Scalar(1)) * F(rows[j]);
+        }
+        const TaskVector r = lu.solve(b);
+        const Vector<Scalar, N> t = A * r;
+        if ((t.cwiseAbs().array() <= F.array() * (1 + Scalar(1e-9)) + Scalar(1e-12)).all()) {
+          phi = phi.cwiseMax(r.cwiseAbs());
+        }
+      }
+    }
+    // Next combination of M rows out of N, in lexicographic order.
+    int k = M - 1;
+    while (k >= 0 && rows[k] == N - M + k) {
+      --k;
+    }
+    if (k < 0) {
+      break;
+    }
+    ++rows[k];
+    for (int j = k + 1; j < M; ++j) {
+      rows[j] = rows[j - 1] + 1;
+    }
+  }
+  return phi;
+}
+
+}  // namespace ictl

@@ -1,0 +1,45 @@
+// Inverse kinematics of any model: x = K(q) solved for q by damped Newton steps from a seed, on the
+// model's own position and jacobian. For setting up runs and analyses, not the real-time path.
+#pragma once
+
+#include <algorithm>
+#include <optional>
+
+#include <Eigen/Cholesky>
+
+#include "ictl/core/types.hpp"
+
+namespace ictl {
+
+/// A q with |K(q) - x| <= tolerance, reached from `seed` by Levenberg-Marquardt steps
+/// dq = J^T (J J^T + mu^2 I)^-1 (x - K(q)); empty when none is found within `iterations`.
+/// For a redundant arm it returns the solution the steps reach, near the seed.
+template <class Model>
+std::optional<typename Model::JointVector> inverse_kinematics(
+    const Model& model, const typename Model::TaskVector& x,
+    const typename Model::JointVector& seed, typename Model::Scalar tolerance = 1e-12,
+    int iterations = 200) {
+  using Scalar = typename Model::Scalar;
+  constexpr int M = Model::kTaskDim;
+  typename Model::JointVector q = seed;
+  Scalar mu2 = Scalar(1e-6);
+  for (int k = 0; k < iterations; ++k) {
+    const auto trig = model.trig(q);
+    const typename Model::TaskVector e = x - model.position(trig);
+    if (e.norm() <= tolerance) {
+      return q;
+    }
+    const auto J = model.jacobian(trig);
+    const Matrix<Scalar, M, M> A = J * J.transpose() + mu2 * Matrix<Scalar, M, M>::Identity();
+    const typename Model::JointVector next = q + J.transpose() * A.ldlt().solve(e);
+    if ((x - model.position(model.trig(next))).norm() < e.norm()) {
+      q = next;
+      mu2 = std::max(mu2 / Scalar(10), Scalar(1e-12));
+    } else {
+      mu2 *= Scalar(10);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace ictl
