@@ -18,8 +18,11 @@ endif()
 # The worked example of docs/bring_your_own_robot.md; run as a test so the tutorial cannot rot.
 add_executable(ictl_bring_your_own_robot bring_your_own_robot.cpp)
 target_link_libraries(ictl_bring_your_own_robot PRIVATE ictl::ictl ictl_warnings)
+add_executable(ictl_bring_your_own_arm bring_your_own_arm.cpp)
+target_link_libraries(ictl_bring_your_own_arm PRIVATE ictl::ictl ictl_warnings)
 if(ICTL_BUILD_TESTS)
   add_test(NAME bring_your_own_robot COMMAND ictl_bring_your_own_robot)
+  add_test(NAME bring_your_own_arm COMMAND ictl_bring_your_own_arm)
   add_test(NAME user_loop COMMAND ictl_user_loop)
   add_test(NAME diverging_run_fails_cleanly
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:ictl_reproduce>

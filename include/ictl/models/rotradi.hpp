@@ -158,6 +158,13 @@ class Rotradi {
     return JointVector(0, p.gravity * (p.m2 * p.lc2 + p.m3 * p.l2) * t.s2 + g3, g3);
   }
 
+  /// Potential energy U with g = dU/dq: g (m2 z_c2 + m3 z_c3) with the COM heights
+  /// z_c2 = -lc2 cos q2, z_c3 = -(l2 cos q2 + lc3 cos q23).
+  Scalar potential_energy(const Trig& t) const {
+    const Parameters& p = p_;
+    return -p.gravity * ((p.m2 * p.lc2 + p.m3 * p.l2) * t.c2 + p.m3 * p.lc3 * t.c23);
+  }
+
   /// Property 1: |g_i(q)| <= B_gi = (0, g (m2 lc2 + m3 l2 + m3 lc3), g m3 lc3); for the paper's
   /// data (0, 57.7414, 2.1138) N m.
   JointVector gravity_bound() const {

@@ -114,6 +114,8 @@ class Scara {
   }
 
   JointVector gravity(const Trig& /*t*/) const { return JointVector(0, 0, -gravity_ * theta_(3)); }
+  /// Potential energy U with g = dU/dq: the quill's -g theta_4 q3 (z = z0 - q3).
+  Scalar potential_energy(const Trig& t) const { return -gravity_ * theta_(3) * t.q3; }
 
   /// Property 1 and 2 bounds stated in [SS] Section 5.1: |g_i| <= B_gi, ||J_i^T|| <= B_Ji.
   JointVector gravity_bound() const { return JointVector(0, 0, gravity_ * theta_(3)); }

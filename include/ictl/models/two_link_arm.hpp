@@ -182,6 +182,12 @@ class TwoLinkArm {
     return JointVector(d(3) * t.s1 + d(4) * t.s12, d(4) * t.s12);
   }
 
+  /// Potential energy U with g = dU/dq: -(theta_d4 cos q1 + theta_d5 cos(q1 + q2)) (zero at the
+  /// horizontal).
+  static Scalar potential_energy(const Trig& t, const DynParams& d) {
+    return -(d(3) * t.c1 + d(4) * t.c12);
+  }
+
   /// Dynamic regressor of Property 3 as written in [AI] Section 5:
   /// Y_d(q, qd, qdd) theta_d = M(q) qdd + C(q, qd) qd + g(q).
   static DynRegressor dynamic_regressor(const Trig& t, const JointVector& qd,
@@ -206,6 +212,7 @@ class TwoLinkArm {
     return coriolis(t, qd, theta_d_);
   }
   JointVector gravity(const Trig& t) const { return gravity(t, theta_d_); }
+  Scalar potential_energy(const Trig& t) const { return potential_energy(t, theta_d_); }
 
   /// Inverse kinematics of (1): the joint angles that put the end effector at x, on the chosen
   /// elbow branch; empty when x is out of reach.
