@@ -4,6 +4,7 @@
 //   ictl_reproduce [OPTION...] [all | SCENARIO...]     (ictl_reproduce --help lists the options)
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "analysis_columns.hpp"
@@ -19,6 +21,8 @@
 #include "ictl/models/inverse_kinematics.hpp"
 #include "ictl/scenarios/impedance.hpp"
 #include "ictl/scenarios/stiffness.hpp"
+#include "ictl/sim/measurement_model.hpp"
+#include "ictl/sim/sampled.hpp"
 
 namespace {
 
@@ -34,7 +38,106 @@ struct Options {
   std::optional<double> ring_phase;
   std::optional<std::string> potential;
   std::optional<Eigen::Vector3d> kp, kd;
+  // The fixed-period loop and its sensor model.
+  std::optional<double> period;
+  std::optional<Eigen::Vector4d> noise;  // standard deviations on q, qd, x, f_e
+  double encoder = 0, fe_bias = 0;
+  int delay = 0;
+  std::uint64_t seed = 1;
+  bool sensor() const { return noise || encoder > 0 || fe_bias != 0 || delay > 0; }
+  // "_1khz" for a 1 ms loop (the output contract), "" for the continuous formulation.
+  std::string rate() const {
+    if (!period) {
+      return "";
+    }
+    const double hz = 1.0 / *period;
+    char buf[32];
+    if (std::abs(hz / 1000.0 - std::round(hz / 1000.0)) < 1e-9) {
+      std::snprintf(buf, sizeof buf, "_%.0fkhz", hz / 1000.0);
+    } else {
+      std::snprintf(buf, sizeof buf, "_%.0fhz", hz);
+    }
+    return buf;
+  }
 };
+
+// The sensor model of the options for a robot of N joints and M task coordinates.
+template <int N, int M>
+ictl::SensorModel<double, N, M> sensor_model(const Options& o) {
+  ictl::SensorSettings<double, N, M> s;
+  if (o.noise) {
+    s.q_noise.setConstant((*o.noise)(0));
+    s.qd_noise.setConstant((*o.noise)(1));
+    s.x_noise.setConstant((*o.noise)(2));
+    s.fe_noise.setConstant((*o.noise)(3));
+  }
+  s.q_resolution.setConstant(o.encoder);
+  s.fe_bias.setConstant(o.fe_bias);
+  s.delay = o.delay;
+  s.seed = o.seed;
+  return ictl::SensorModel<double, N, M>(s);
+}
+
+// Runs scenario s in the continuous formulation, or with --period in a fixed-period loop read
+// through the sensor model, and calls observe(loop, sig) at every logged instant; sig is a
+// ClosedLoop::Signals or an ictl::Sample, which name their fields alike.
+template <class Scenario, class Observe>
+void run_scenario(const Scenario& s, const Options& o, Observe&& observe) {
+  if (!o.period) {
+    ictl::scenarios::run(s, observe);
+    return;
+  }
+  ictl::scenarios::with_loop(s, [&](const auto& loop, const auto& X0) {
+    using Loop = std::decay_t<decltype(loop)>;
+    ictl::SampledSettings ss;
+    ss.period = *o.period;
+    ss.substeps = std::max(1, static_cast<int>(std::lround(*o.period / s.step)));
+    ss.duration = s.duration;
+    ss.log_period = std::max(1e-3, *o.period);
+    const auto sensor = sensor_model<Loop::N, Loop::M>(o);
+    ictl::simulate_sampled(loop, X0, ss, sensor,
+                           [&](const auto& sample) { observe(loop, sample); });
+  });
+}
+
+// The contract's columns and the controller's, then what the controller read when a sensor model
+// is on (qm, dqm, xm, fem).
+template <class Row, class Loop, class Sig>
+void record(Row& row, const Loop& loop, const Sig& sig, const Options& o) {
+  ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau,
+                       loop.controller(), sig.controller_state);
+  if constexpr (std::is_same_v<Sig, ictl::Sample<std::decay_t<decltype(loop.controller())>>>) {
+    if (o.sensor()) {
+      row.add("qm", sig.measured.q);
+      row.add("dqm", sig.measured.qd);
+      row.add("xm", sig.measured.x);
+      row.add("fem", sig.measured.fe);
+    }
+  }
+}
+
+// What the run was: integration or loop period, and the sensor model.
+std::string run_kind(double step, const Options& o) {
+  char buf[256];
+  if (!o.period) {
+    std::snprintf(buf, sizeof buf, "at h = %g s", step);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf, "in a %g s loop (%s), plant RK4 at %g s", *o.period,
+                o.rate().substr(1).c_str(),
+                *o.period / std::max(1L, std::lround(*o.period / step)));
+  std::string k = buf;
+  if (o.sensor()) {
+    std::snprintf(buf, sizeof buf,
+                  ", sensor: noise sd (q %g, qd %g, x %g, f_e %g), encoder %g, f_e bias %g, delay "
+                  "%d, seed %llu",
+                  o.noise ? (*o.noise)(0) : 0.0, o.noise ? (*o.noise)(1) : 0.0,
+                  o.noise ? (*o.noise)(2) : 0.0, o.noise ? (*o.noise)(3) : 0.0, o.encoder,
+                  o.fe_bias, o.delay, static_cast<unsigned long long>(o.seed));
+    k += buf;
+  }
+  return k;
+}
 
 constexpr const char* kUsage = R"(usage: ictl_reproduce [OPTION...] [all | SCENARIO...]
 
@@ -50,6 +153,15 @@ constexpr const char* kUsage = R"(usage: ictl_reproduce [OPTION...] [all | SCENA
   --form sp-sd|spd      [SS]: the SP-SD form (20)-(22) (default) or SPD (23)-(24)
   --kp KX,KY,KZ         [SS]: the diagonal of K_P instead of the scenario's
   --kd KX,KY,KZ         [SS]: the diagonal of K_D instead of the scenario's
+  --period DT           run in a fixed-period loop of period DT [s] (ictl::step, zero-order hold,
+                        the plant integrated at the scenario's step); writes <scenario>_1khz.csv
+                        for 1e-3 (the rate in the name)
+ sensor model (a fixed-period loop; 1 kHz unless --period is given):
+  --noise Q,QD,X,FE     standard deviations of Gaussian noise on q, qd, x, f_e
+  --encoder RES         q rounded to multiples of RES (encoder resolution) [rad or m]
+  --fe-bias B           constant offset of the force sensor on every axis [N]
+  --delay K             readings K control periods late
+  --seed S              seed of the noise (default 1)
   -h, --help            this text
 
 Scenarios: impedance_t1_lissajous impedance_t2_ring impedance_t2_ring_phased
@@ -115,7 +227,8 @@ void apply(const Options& o, ictl::scenarios::ImpedanceScenario& s) {
 // Runs one impedance scenario, writes its CSV and prints its summary.
 void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   apply(o, s);
-  const std::string path = (std::filesystem::path(o.out) / (s.name + o.suffix + ".csv")).string();
+  const std::string path =
+      (std::filesystem::path(o.out) / (s.name + o.rate() + o.suffix + ".csv")).string();
   ictl::CsvWriter csv(path);
 
   const double tail_start = s.duration - 1.0;  // summary window: the last second
@@ -125,12 +238,12 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   ictl::Vector<double, 5> thd{};
   ictl::Vector<double, 2> thk{};
 
-  ictl::scenarios::run(s, [&](const auto& loop, const auto& sig) {
+  run_scenario(s, o, [&](const auto& loop, const auto& sig) {
     const double V = loop.controller().lyapunov(sig.output, sig.controller_state,
                                                 loop.plant().dynamic_parameters(),
                                                 loop.plant().kinematic_parameters());
     auto& row = csv.begin_row();
-    loop.record(sig, row);
+    record(row, loop, sig, o);
     ictl_examples::add_impedance_columns(row, loop.controller(), sig.output, sig.controller_state,
                                          loop.plant().dynamic_parameters(),
                                          loop.plant().kinematic_parameters());
@@ -167,8 +280,8 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   csv.close();
 
   std::printf(
-      "%s%s: %.1f s at h = %g s, %s, friction %s, torque %s\n", s.name.c_str(), o.suffix.c_str(),
-      s.duration, s.step,
+      "%s%s%s: %.1f s %s, %s, friction %s, torque %s\n", s.name.c_str(), o.rate().c_str(),
+      o.suffix.c_str(), s.duration, run_kind(s.step, o).c_str(),
       s.potential == ictl::scenarios::ImpedanceScenario::PotentialKind::pd ? "PD" : "Tanh(P)D",
       s.friction ? "on" : "off", s.clip_torque ? "clipped at (150, 15) N m" : "not clipped");
   std::printf("  last 1 s: max |xi~| = %.3g m, max |x_d - x| = %.3g m\n", xi_tail, xt_tail);
@@ -235,7 +348,8 @@ void write_singularity_map(const std::string& path) {
 // Runs one stiffness scenario, writes its CSV (with V of (29)) and prints its summary.
 void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   apply(o, s);
-  const std::string path = (std::filesystem::path(o.out) / (s.name + o.suffix + ".csv")).string();
+  const std::string path =
+      (std::filesystem::path(o.out) / (s.name + o.rate() + o.suffix + ".csv")).string();
   ictl::CsvWriter csv(path);
   Eigen::Vector3d peak = Eigen::Vector3d::Zero(), xbar_end = Eigen::Vector3d::Zero(),
                   fe_end = Eigen::Vector3d::Zero();
@@ -245,12 +359,12 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   std::size_t rows = 0, faults = 0;
   std::string design, accuracy_at_target, accuracy_at_end;
 
-  ictl::scenarios::run(s, [&](const auto& loop, const auto& sig) {
+  run_scenario(s, o, [&](const auto& loop, const auto& sig) {
     const auto& ctrl = loop.controller();
     const auto& env = loop.environment();
     const double V = ctrl.lyapunov(sig.measurement, sig.reference, sig.output, env);  // (29)
     auto& row = csv.begin_row();
-    loop.record(sig, row);
+    record(row, loop, sig, o);
     ictl_examples::add_stiffness_columns(row, ctrl, env, sig.measurement, sig.reference, sig.output,
                                          s.T);
     csv.end_row();
@@ -286,8 +400,9 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   });
   csv.close();
 
-  std::printf("%s%s: %.1f s at h = %g s, %s\n", s.name.c_str(), o.suffix.c_str(), s.duration,
-              s.step, s.form == ictl::StiffnessForm::sp_sd ? "SP-SD" : "SPD");
+  std::printf("%s%s%s: %.1f s %s, %s\n", s.name.c_str(), o.rate().c_str(), o.suffix.c_str(),
+              s.duration, run_kind(s.step, o).c_str(),
+              s.form == ictl::StiffnessForm::sp_sd ? "SP-SD" : "SPD");
   std::printf("  design: %s%s\n", design.c_str(),
               s.rule == ictl::DesignRule::remark2 ? " [scenario opts into Remark 2]" : "");
   std::printf("  at x_d, %s\n", accuracy_at_target.c_str());
@@ -369,6 +484,23 @@ int main(int argc, char** argv) {
       o.kp = triple(a, value());
     } else if (a == "--kd") {
       o.kd = triple(a, value());
+    } else if (a == "--period") {
+      o.period = number(a, value());
+    } else if (a == "--noise") {
+      const char* text = value();
+      Eigen::Vector4d v;
+      if (std::sscanf(text, "%lf,%lf,%lf,%lf", &v(0), &v(1), &v(2), &v(3)) != 4 || !v.allFinite()) {
+        usage("--noise needs four standard deviations Q,QD,X,FE");
+      }
+      o.noise = v;
+    } else if (a == "--encoder") {
+      o.encoder = number(a, value());
+    } else if (a == "--fe-bias") {
+      o.fe_bias = number(a, value());
+    } else if (a == "--delay") {
+      o.delay = static_cast<int>(number(a, value()));
+    } else if (a == "--seed") {
+      o.seed = static_cast<std::uint64_t>(number(a, value()));
     } else if (a == "-h" || a == "--help") {
       std::cout << kUsage;
       return 0;
@@ -379,6 +511,10 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (o.sensor() && !o.period) {
+    o.period = 1e-3;  // a sensor model acts at control ticks: a 1 kHz loop unless told otherwise
+    std::printf("a sensor model needs a fixed-period loop: running at --period 1e-3\n");
+  }
   const std::map<std::string, std::function<void()>> scenarios = {
       {"impedance_t1_lissajous",
        [&] { run_impedance(ictl::scenarios::impedance_t1_lissajous(), o); }},

@@ -37,9 +37,7 @@ std::vector<Eigen::VectorXd> sampled(const Loop& loop, const typename Loop::Stat
   set.substeps = static_cast<int>(std::ceil(dt / 1e-5 - 1e-9));
   set.duration = kDuration;
   ictl::simulate_sampled(loop, X0, set,
-                         [&](double, const typename Loop::State& X, const auto&, const auto&) {
-                           q.push_back(X.template head<Loop::N>());
-                         });
+                         [&](const auto& sample) { q.push_back(sample.measurement.q); });
   return q;
 }
 

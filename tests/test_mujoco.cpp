@@ -122,9 +122,7 @@ double compare_runs(const Scenario& s, const char* file,
     set.substeps = 1;
     set.duration = s.duration;
     ictl::simulate_sampled(loop, X0, set,
-                           [&](double, const typename Loop::State& X, const auto&, const auto&) {
-                             builtin.push_back(X.template head<N>());
-                           });
+                           [&](const auto& sample) { builtin.push_back(sample.measurement.q); });
     const auto model = ictl::mujoco::Model::from_file(mjcf(file));
     model.model()->opt.timestep = period;
     const ictl::mujoco::Plant<N, Loop::M> plant(model, "end_effector", P);
@@ -182,6 +180,39 @@ TEST(MuJoCo, ContactRunAgreesWithTheBuiltInPlant) {
       d, d2);
   EXPECT_LT(d, 2e-4);
   EXPECT_LT(d2, 0.6 * d);  // halves with the step: the held contact force, nothing else
+}
+
+TEST(MuJoCo, TheSensorModelSitsBetweenPlantAndController) {
+  // Zero settings: the run equals the exact one bit for bit; with noise the controller reads
+  // corrupted values while the samples keep the plant's true state.
+  auto s = ictl::scenarios::stiffness_t1_scara();
+  s.coulomb_friction = false;
+  s.duration = 0.3;
+  auto run = [&](const auto& sensor) {
+    std::vector<Eigen::VectorXd> out;
+    ictl::scenarios::with_loop(s, [&](const auto& loop, const auto& X0) {
+      const auto model = ictl::mujoco::Model::from_file(mjcf("scara.xml"));
+      const ictl::mujoco::Plant<3, 3> plant(model, "end_effector", Eigen::Matrix3d::Identity());
+      plant.set_state(X0.template head<3>(), X0.template segment<3>(3));
+      ictl::mujoco::RunSettings rs;
+      rs.duration = s.duration;
+      ictl::mujoco::run(plant, loop.controller(), loop.environment(), loop.trajectory(),
+                        loop.options().torque_limit, rs, sensor, [&](const auto& k) {
+                          Eigen::VectorXd v(12);
+                          v << k.output.u, k.measurement.q, k.measured.q, k.measured.fe;
+                          out.push_back(v);
+                        });
+    });
+    return out;
+  };
+  const auto exact = run(ictl::ExactMeasurement<double, 3, 3>());
+  EXPECT_EQ(exact, run(ictl::SensorModel<double, 3, 3>(ictl::SensorSettings<double, 3, 3>())));
+  ictl::SensorSettings<double, 3, 3> noisy;
+  noisy.q_noise.setConstant(1e-3);
+  const auto n = run(ictl::SensorModel<double, 3, 3>(noisy));
+  ASSERT_EQ(n.size(), exact.size());
+  EXPECT_EQ(n.front().segment<3>(3), exact.front().segment<3>(3));  // the plant's q at t = 0
+  EXPECT_GT((n.front().segment<3>(6) - n.front().segment<3>(3)).norm(), 1e-5);  // what was read
 }
 
 }  // namespace

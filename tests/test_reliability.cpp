@@ -119,7 +119,7 @@ TEST(Validation, EveryConstructorNamesTheParameterItsValueAndTheCondition) {
     ictl::SampledSettings ss;
     ss.duration = 0.01;
     edit(ss);
-    ictl::simulate_sampled(loop, X0, ss, [](double, const auto&, const auto&, const auto&) {});
+    ictl::simulate_sampled(loop, X0, ss, [](const auto&) {});
   };
   EXPECT_REJECTED(sampled([](auto& ss) { ss.period = -1e-3; }), "period = -0.001 must be > 0");
   EXPECT_REJECTED(sampled([](auto& ss) { ss.substeps = 0; }), "substeps = 0 must be >= 1");

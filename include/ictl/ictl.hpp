@@ -29,7 +29,9 @@
 
 #include "ictl/sim/closed_loop.hpp"
 #include "ictl/sim/forward_dynamics.hpp"
+#include "ictl/sim/measurement_model.hpp"
 #include "ictl/sim/rk4.hpp"
+#include "ictl/sim/sample.hpp"
 #include "ictl/sim/sampled.hpp"
 #include "ictl/sim/simulate.hpp"
 

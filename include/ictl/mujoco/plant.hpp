@@ -12,12 +12,15 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <mujoco/mujoco.h>
 
 #include "ictl/controllers/fixed_period.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
+#include "ictl/sim/measurement_model.hpp"
+#include "ictl/sim/sample.hpp"
 #include "ictl/sim/simulate.hpp"
 
 namespace ictl::mujoco {
@@ -169,17 +172,6 @@ class Plant {
   int site_ = -1;
 };
 
-/// One logged instant of a MuJoCo run.
-template <class Controller>
-struct Sample {
-  double t;
-  typename Controller::MeasurementType measurement;
-  typename Controller::Reference reference;
-  typename Controller::Output output;
-  typename Controller::State controller_state;
-  Vector<double, Controller::N> tau;
-};
-
 struct RunSettings {
   double duration = 10.0;  ///< simulated time [s]
   int steps_per_tick = 1;  ///< MuJoCo steps per control period (period = steps_per_tick * timestep)
@@ -187,14 +179,16 @@ struct RunSettings {
 };
 
 /// Runs `controller` on the MuJoCo plant for s.duration from the plant's current state, with the
-/// actuator limits `torque_limit` applied to the command and the contact of `environment`.
-/// observer(sample) is called at t = 0 and every log_period, before the tick's step, with a Sample
-/// holding t, the measurement, the reference, the controller's output and state, and the applied
-/// torque. Throws SimulationDiverged when the state stops being finite.
-template <int N, int M, class Controller, class Environment, class Trajectory, class Observer>
+/// actuator limits `torque_limit` applied to the command and the contact of `environment`; the
+/// controller reads the plant through `sensor` (a measurement model,
+/// ictl/sim/measurement_model.hpp). observer(sample) is called at t = 0 and every log_period,
+/// before the tick's step, with an ictl::Sample (true and measured readings, reference, output,
+/// controller state, applied torque). Throws SimulationDiverged when the state stops being finite.
+template <int N, int M, class Controller, class Environment, class Trajectory, class Sensor,
+          class Observer>
 void run(const Plant<N, M>& plant, const Controller& controller, const Environment& environment,
          const Trajectory& trajectory, const Vector<double, N>& torque_limit, const RunSettings& s,
-         Observer&& observer) {
+         const Sensor& sensor, Observer&& observer) {
   const double period = s.steps_per_tick * plant.timestep();
   SimulationSettings grid_settings;
   grid_settings.step = period;
@@ -213,29 +207,49 @@ void run(const Plant<N, M>& plant, const Controller& controller, const Environme
     m.fe = environment.force(x, J * m.qd);
   };
   measure();
+  auto sensor_state = sensor.initial_state();
   typename Controller::State state = controller.initial_state(m);
+  Sample<Controller> sample;
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * period;
     if (!m.q.allFinite() || !m.qd.allFinite()) {
       throw SimulationDiverged(t, 0);
     }
+    const typename Controller::MeasurementType measured = sensor.measure(m, sensor_state);
     const typename Controller::Reference ref = trajectory.at(t);
     const typename Controller::State before = state;
-    const auto out = step(controller, m, ref, state, period);
+    const auto out = step(controller, measured, ref, state, period);
     const Vector<double, N> tau = out.u.cwiseMax(-torque_limit).cwiseMin(torque_limit);
     if (k % grid.log_every == 0 || k == grid.steps) {
-      observer(Sample<Controller>{t, m, ref, out, before, tau});
+      sample.t = t;
+      sample.measurement = m;
+      sample.measured = measured;
+      sample.reference = ref;
+      sample.output = out;
+      sample.controller_state = before;
+      sample.tau = tau;
+      observer(static_cast<const Sample<Controller>&>(sample));
     }
     if (k == grid.steps) {
       break;
     }
-    plant.apply(tau, J, m.fe);
+    plant.apply(tau, J, m.fe);  // the true contact force acts on the plant
     for (int j = 0; j < s.steps_per_tick; ++j) {
       plant.advance();
     }
     plant.refresh();  // kinematics of the new state
     measure();
   }
+}
+
+/// The same with exact measurements.
+template <int N, int M, class Controller, class Environment, class Trajectory, class Observer>
+void run(const Plant<N, M>& plant, const Controller& controller, const Environment& environment,
+         const Trajectory& trajectory, const Vector<double, N>& torque_limit, const RunSettings& s,
+         Observer&& observer) {
+  const ExactMeasurement<double, N, M> exact;
+  run(plant, controller, environment, trajectory, torque_limit, s, exact,
+      std::forward<Observer>(observer));
 }
 
 }  // namespace ictl::mujoco

@@ -2,15 +2,20 @@
 // reads the plant and ictl::step returns the command and advances the controller's state; the
 // command, after the actuator limits, is held (zero-order hold) while the plant is integrated over
 // the period by RK4 substeps. Use it to check gains at a real loop rate; ClosedLoop + simulate is
-// the continuous formulation that this converges to as dt -> 0.
+// the continuous formulation that this converges to as dt -> 0. A measurement model (sensor noise,
+// quantisation, bias, delay) sits between plant and controller.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "ictl/controllers/fixed_period.hpp"
 #include "ictl/core/validate.hpp"
+#include "ictl/sim/measurement_model.hpp"
 #include "ictl/sim/rk4.hpp"
+#include "ictl/sim/sample.hpp"
 #include "ictl/sim/simulate.hpp"
 
 namespace ictl {
@@ -23,11 +28,14 @@ struct SampledSettings {
 };
 
 /// Returns the final packed state [q; qd; controller state] of `loop` (a ClosedLoop), starting at
-/// X0; observer(t, X, output, tau) is called at t = 0 and every log_period, before that tick's
-/// step.
-template <class Loop, class Observer>
+/// X0. At every tick the plant is read through `sensor` (a measurement model,
+/// sim/measurement_model.hpp). observer(sample) is called at t = 0 and every log_period, before
+/// that tick's step, with an ictl::Sample: the plant's true state and what the controller read, the
+/// reference, the output, the controller state and the applied torque.
+template <class Loop, class Sensor, class Observer>
 typename Loop::State simulate_sampled(const Loop& loop, const typename Loop::State& X0,
-                                      const SampledSettings& s, Observer&& observer) {
+                                      const SampledSettings& s, const Sensor& sensor,
+                                      Observer&& observer) {
   constexpr const char* where = "ictl::simulate_sampled";
   detail::require_positive(where, "period", s.period);
   detail::require_non_negative(where, "duration", s.duration);
@@ -43,18 +51,31 @@ typename Loop::State simulate_sampled(const Loop& loop, const typename Loop::Sta
   constexpr int N = Loop::N;
   using JointVector = typename Loop::JointVector;
   using PlantState = Vector<typename Loop::Scalar, 2 * N>;
+  using Controller = std::decay_t<decltype(loop.controller())>;
   typename Loop::State X = X0;
   typename Loop::ControllerState c = X0.template tail<Loop::NC>();
+  auto sensor_state = sensor.initial_state();
+  Sample<Controller> sample;
   const double h = s.period / s.substeps;
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * s.period;
     const JointVector q = X.template head<N>(), qd = X.template segment<N>(N);
     detail::check_state(loop, X, t, grid_settings.divergence_bound);
-    const auto out =
-        step(loop.controller(), loop.measure(q, qd), loop.trajectory().at(t), c, s.period);
+    const auto truth = loop.measure(q, qd);
+    const auto measured = sensor.measure(truth, sensor_state);
+    const auto ref = loop.trajectory().at(t);
+    const auto before = c;
+    const auto out = step(loop.controller(), measured, ref, c, s.period);
     const JointVector tau = loop.saturate(out.u);
     if (k % grid.log_every == 0 || k == grid.steps) {
-      observer(t, X, out, tau);
+      sample.t = t;
+      sample.measurement = truth;
+      sample.measured = measured;
+      sample.reference = ref;
+      sample.output = out;
+      sample.controller_state = before;
+      sample.tau = tau;
+      observer(static_cast<const Sample<Controller>&>(sample));
     }
     if (k == grid.steps) {
       break;
@@ -74,6 +95,14 @@ typename Loop::State simulate_sampled(const Loop& loop, const typename Loop::Sta
     X.template tail<Loop::NC>() = c;
   }
   return X;
+}
+
+/// The same with exact measurements.
+template <class Loop, class Observer>
+typename Loop::State simulate_sampled(const Loop& loop, const typename Loop::State& X0,
+                                      const SampledSettings& s, Observer&& observer) {
+  const ExactMeasurement<typename Loop::Scalar, Loop::N, Loop::M> exact;
+  return simulate_sampled(loop, X0, s, exact, std::forward<Observer>(observer));
 }
 
 }  // namespace ictl
