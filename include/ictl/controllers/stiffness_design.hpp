@@ -139,7 +139,7 @@ Vector<Scalar, M> friction_residual_bound(const Matrix<Scalar, M, N>& J,
   static_assert(N >= M, "a task of more coordinates than joints");
   using TaskVector = Vector<Scalar, M>;
   const Eigen::JacobiSVD<Matrix<Scalar, M, N>> svd(J);
-  const auto sv = svd.singularValues();
+  const auto& sv = svd.singularValues();
   if (!(sv(M - 1) > Scalar(1e-12) * sv(0))) {
     return TaskVector::Constant(std::numeric_limits<Scalar>::infinity());
   }
