@@ -91,20 +91,21 @@ const ictl::Scara<>& scara() {
 // --- Models --------------------------------------------------------------------------------------
 
 void BM_Arm_M(benchmark::State& s) {
-  timed(s, [](int k) { benchmark::DoNotOptimize(arm().inertia(Arm::trig(q2s[k]))); });
+  timed(s, [](int k) { benchmark::DoNotOptimize(arm().inertia(Arm::workspace(q2s[k]))); });
 }
 void BM_Arm_Cqd(benchmark::State& s) {
-  timed(s, [](int k) { benchmark::DoNotOptimize(arm().coriolis(Arm::trig(q2s[k]), qd2s[k])); });
+  timed(s,
+        [](int k) { benchmark::DoNotOptimize(arm().coriolis(Arm::workspace(q2s[k]), qd2s[k])); });
 }
 void BM_Arm_g(benchmark::State& s) {
-  timed(s, [](int k) { benchmark::DoNotOptimize(arm().gravity(Arm::trig(q2s[k]))); });
+  timed(s, [](int k) { benchmark::DoNotOptimize(arm().gravity(Arm::workspace(q2s[k]))); });
 }
 void BM_Arm_J(benchmark::State& s) {
-  timed(s, [](int k) { benchmark::DoNotOptimize(arm().jacobian(Arm::trig(q2s[k]))); });
+  timed(s, [](int k) { benchmark::DoNotOptimize(arm().jacobian(Arm::workspace(q2s[k]))); });
 }
-void BM_Arm_MCg(benchmark::State& s) {  // the three together, with one trig evaluation
+void BM_Arm_MCg(benchmark::State& s) {  // the three together, with one ws evaluation
   timed(s, [](int k) {
-    const auto t = Arm::trig(q2s[k]);
+    const auto t = Arm::workspace(q2s[k]);
     benchmark::DoNotOptimize(arm().inertia(t));
     benchmark::DoNotOptimize(arm().coriolis(t, qd2s[k]));
     benchmark::DoNotOptimize(arm().gravity(t));
@@ -112,17 +113,17 @@ void BM_Arm_MCg(benchmark::State& s) {  // the three together, with one trig eva
 }
 void BM_Arm_Yk(benchmark::State& s) {
   timed(s, [](int k) {
-    benchmark::DoNotOptimize(Arm::kinematic_regressor(Arm::trig(q2s[k]), qd2s[k]));
+    benchmark::DoNotOptimize(Arm::kinematic_regressor(Arm::workspace(q2s[k]), qd2s[k]));
   });
 }
 void BM_Arm_Yd(benchmark::State& s) {
   timed(s, [](int k) {
-    benchmark::DoNotOptimize(Arm::dynamic_regressor(Arm::trig(q2s[k]), qd2s[k], qdd2s[k]));
+    benchmark::DoNotOptimize(Arm::dynamic_regressor(Arm::workspace(q2s[k]), qd2s[k], qdd2s[k]));
   });
 }
 void BM_Arm_Ye(benchmark::State& s) {
   timed(s, [](int k) {
-    benchmark::DoNotOptimize(Arm::contact_regressor(Arm::trig(q2s[k]), fe2s[k]));
+    benchmark::DoNotOptimize(Arm::contact_regressor(Arm::workspace(q2s[k]), fe2s[k]));
   });
 }
 void BM_Arm_MCg_Dynamic(benchmark::State& s) {
@@ -157,26 +158,30 @@ const ictl::Scara<>& robot3<ictl::Scara<>>() {
 
 template <class Robot>
 void BM_Robot3_M(benchmark::State& s) {
-  timed(s, [](int k) { benchmark::DoNotOptimize(robot3<Robot>().inertia(Robot::trig(q3s[k]))); });
+  timed(s,
+        [](int k) { benchmark::DoNotOptimize(robot3<Robot>().inertia(Robot::workspace(q3s[k]))); });
 }
 template <class Robot>
 void BM_Robot3_Cqd(benchmark::State& s) {
   timed(s, [](int k) {
-    benchmark::DoNotOptimize(robot3<Robot>().coriolis(Robot::trig(q3s[k]), qd3s[k]));
+    benchmark::DoNotOptimize(robot3<Robot>().coriolis(Robot::workspace(q3s[k]), qd3s[k]));
   });
 }
 template <class Robot>
 void BM_Robot3_g(benchmark::State& s) {
-  timed(s, [](int k) { benchmark::DoNotOptimize(robot3<Robot>().gravity(Robot::trig(q3s[k]))); });
+  timed(s,
+        [](int k) { benchmark::DoNotOptimize(robot3<Robot>().gravity(Robot::workspace(q3s[k]))); });
 }
 template <class Robot>
 void BM_Robot3_J(benchmark::State& s) {
-  timed(s, [](int k) { benchmark::DoNotOptimize(robot3<Robot>().jacobian(Robot::trig(q3s[k]))); });
+  timed(s, [](int k) {
+    benchmark::DoNotOptimize(robot3<Robot>().jacobian(Robot::workspace(q3s[k])));
+  });
 }
 template <class Robot>
 void BM_Robot3_MCg(benchmark::State& s) {
   timed(s, [](int k) {
-    const auto t = Robot::trig(q3s[k]);
+    const auto t = Robot::workspace(q3s[k]);
     benchmark::DoNotOptimize(robot3<Robot>().inertia(t));
     benchmark::DoNotOptimize(robot3<Robot>().coriolis(t, qd3s[k]));
     benchmark::DoNotOptimize(robot3<Robot>().gravity(t));
@@ -238,7 +243,7 @@ const ictl::scenarios::ImpedanceScenario& ring() {
   return s;
 }
 const Impedance& impedance() {
-  static const Impedance law(ictl::PdPotential<double, 2>(ring().K_P), ring().gains,
+  static const Impedance law(Arm(), ictl::PdPotential<double, 2>(ring().K_P), ring().gains,
                              ring().theta_d0, ring().theta_k0);
   return law;
 }
@@ -257,7 +262,7 @@ const ImpedanceInputs& impedance_inputs() {
     for (int k = 0; k < kStates; ++k) {
       v.m[k].q = Vec2(0.2 + 0.3 * u(gen), 0.9 + 0.3 * u(gen));
       v.m[k].qd = qd2s[k];
-      v.m[k].x = Arm::position(Arm::trig(v.m[k].q), Arm::table1_kinematics());
+      v.m[k].x = Arm::position(Arm::workspace(v.m[k].q), Arm::table1_kinematics());
       v.m[k].fe = fe2s[k];
       v.r[k] = path.at(0.1 * k);
       v.s[k] = impedance().initial_state(v.m[k]);
@@ -357,7 +362,7 @@ StiffnessInputs<Robot> make_stiffness_inputs(bool from_scenario) {
   for (int k = 0; k < kStates; ++k) {
     v.m[k].q = q3s[k];
     v.m[k].qd = qd3s[k];
-    v.m[k].x = robot3<Robot>().position(Robot::trig(q3s[k]));
+    v.m[k].x = robot3<Robot>().position(Robot::workspace(q3s[k]));
     v.r[k].x = v.m[k].x + dx[k];
   }
   return v;
@@ -470,19 +475,19 @@ BENCHMARK_CAPTURE(BM_Rk4Step, stiffness_t2_rotradi, ictl::scenarios::stiffness_t
 // the law evaluated once per step (held over it) and its state advanced by ictl::step.
 void BM_MujocoStep_AdaptiveImpedance(benchmark::State& state) {
   const auto s = ictl::scenarios::impedance_t1_lissajous();
-  const Impedance law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0);
+  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0);
   const ictl::LissajousPath<double> path(s.x_o, s.rho, s.omega_a, s.omega_b);
   ictl_bench::mujoco::Arm mj(s.step);
   const Vec2 q0 = ictl::scenarios::initial_joints(s);
   mj.set_state(q0, Vec2::Zero());
   Impedance::MeasurementType m;
   m.q = q0;
-  m.x = Arm::position(Arm::trig(q0), Arm::table1_kinematics());
+  m.x = Arm::position(Arm::workspace(q0), Arm::table1_kinematics());
   auto c = law.initial_state(m);
   timed(state, [&](int) {
     m.q = mj.q();
     m.qd = mj.qd();
-    m.x = Arm::position(Arm::trig(m.q), Arm::table1_kinematics());
+    m.x = Arm::position(Arm::workspace(m.q), Arm::table1_kinematics());
     const auto out = ictl::step(law, m, path.at(mj.time()), c, s.step);
     mj.step(out.u);
     benchmark::DoNotOptimize(out);
@@ -547,7 +552,7 @@ void check_peers() {
   double e = 0;
   const Eigen::VectorXd d = Arm::table1_dynamics();
   for (int k = 0; k < kStates; ++k) {  // dynamic-size models
-    const auto t = Arm::trig(q2s[k]);
+    const auto t = Arm::workspace(q2s[k]);
     e = std::max(
         e,
         (Eigen::MatrixXd(arm().inertia(t)) - ictl_bench::dynamic::arm_inertia(q2s[k], d)).norm());
@@ -620,7 +625,7 @@ void check_peers() {
       kdl_arm().inertia(q2s[k], M);
       kdl_arm().coriolis(q2s[k], qd2s[k], c);
       kdl_arm().gravity(q2s[k], g);
-      const auto t = Arm::trig(q2s[k]);
+      const auto t = Arm::workspace(q2s[k]);
       e = std::max({e, (M - Arm::inertia(t, theta)).norm(),
                     (c - Arm::coriolis(t, qd2s[k], theta)).norm(),
                     (g - Arm::gravity(t, theta)).norm()});
@@ -629,7 +634,7 @@ void check_peers() {
       kdl_rotradi().inertia(q3s[k], M3);
       kdl_rotradi().coriolis(q3s[k], qd3s[k], c3);
       kdl_rotradi().gravity(q3s[k], g3);
-      const auto t3 = Rot::trig(q3s[k]);
+      const auto t3 = Rot::workspace(q3s[k]);
       e = std::max({e, (M3 - rotradi().inertia(t3)).norm(),
                     (c3 - rotradi().coriolis(t3, qd3s[k])).norm(),
                     (g3 - rotradi().gravity(t3)).norm()});
@@ -654,7 +659,7 @@ void check_peers() {
       Vec2 bias;
       mj.set_state(q2s[k], qd2s[k]);
       mj.dynamics(M, bias);
-      const auto t = Arm::trig(q2s[k]);
+      const auto t = Arm::workspace(q2s[k]);
       em = std::max({em, (M - plant.inertia(t)).norm(),
                      (bias - plant.coriolis(t, qd2s[k]) - plant.gravity(t)).norm()});
       const Vec2 tau = 10.0 * fe2s[k];
@@ -664,8 +669,8 @@ void check_peers() {
       y << q2s[k], qd2s[k];
       auto f = [&](double, const Eigen::Vector4d& z) {
         Eigen::Vector4d dz;
-        dz << z.tail<2>(),
-            ictl::forward_dynamics(plant, Arm::trig(z.head<2>()), z.tail<2>(), tau, Vec2::Zero());
+        dz << z.tail<2>(), ictl::forward_dynamics(plant, Arm::workspace(z.head<2>()), z.tail<2>(),
+                                                  tau, Vec2::Zero());
         return dz;
       };
       y = ictl::rk4_step(f, 0.0, y, h);

@@ -31,10 +31,10 @@ class MyArm {
   using DynParams = Eigen::Matrix<double, 5, 1>;
   using Friction = ictl::JointFriction<double, 2>;
 
-  struct Trig {
+  struct Workspace {
     double s1, c1, s2, c2, s12, c12;
   };
-  static Trig trig(const JointVector& q) {
+  static Workspace workspace(const JointVector& q) {
     return {std::sin(q(0)), std::cos(q(0)),        std::sin(q(1)),
             std::cos(q(1)), std::sin(q(0) + q(1)), std::cos(q(0) + q(1))};
   }
@@ -51,35 +51,36 @@ class MyArm {
   }
 
   // What the adaptive law calls: every function at an explicit parameter vector.
-  static Eigen::Matrix2d jacobian(const Trig& t, const KinParams& k) {
+  static Eigen::Matrix2d jacobian(const Workspace& t, const KinParams& k) {
     Eigen::Matrix2d J;
     J << -k(0) * t.s1 - k(1) * t.s12, -k(1) * t.s12, k(0) * t.c1 + k(1) * t.c12, k(1) * t.c12;
     return J;
   }
-  static TaskVector jacobian_dot_qdot(const Trig& t, const JointVector& qd, const KinParams& k) {
+  static TaskVector jacobian_dot_qdot(const Workspace& t, const JointVector& qd,
+                                      const KinParams& k) {
     const double w1 = qd(0) * qd(0), w12 = (qd(0) + qd(1)) * (qd(0) + qd(1));
     return {-k(0) * t.c1 * w1 - k(1) * t.c12 * w12, -k(0) * t.s1 * w1 - k(1) * t.s12 * w12};
   }
-  static JointMatrix inertia(const Trig& t, const DynParams& d) {
+  static JointMatrix inertia(const Workspace& t, const DynParams& d) {
     JointMatrix M;
     M << d(0) + 2 * d(1) * t.c2, d(2) + d(1) * t.c2, d(2) + d(1) * t.c2, d(2);
     return M;
   }
-  static JointVector coriolis(const Trig& t, const JointVector& qd, const DynParams& d) {
+  static JointVector coriolis(const Workspace& t, const JointVector& qd, const DynParams& d) {
     const double h = d(1) * t.s2;
     return {-h * (2 * qd(0) + qd(1)) * qd(1), h * qd(0) * qd(0)};
   }
-  static JointVector gravity(const Trig& t, const DynParams& d) {
+  static JointVector gravity(const Workspace& t, const DynParams& d) {
     return {d(3) * t.c1 + d(4) * t.c12, d(4) * t.c12};
   }
   // Y_k theta_k = J qd, Y_d theta_d = M qdd + C qd + g, Y_e theta_k = J^T f_e.
-  static Eigen::Matrix2d kinematic_regressor(const Trig& t, const JointVector& qd) {
+  static Eigen::Matrix2d kinematic_regressor(const Workspace& t, const JointVector& qd) {
     const double w12 = qd(0) + qd(1);
     Eigen::Matrix2d Y;
     Y << -t.s1 * qd(0), -t.s12 * w12, t.c1 * qd(0), t.c12 * w12;
     return Y;
   }
-  static Eigen::Matrix<double, 2, 5> dynamic_regressor(const Trig& t, const JointVector& qd,
+  static Eigen::Matrix<double, 2, 5> dynamic_regressor(const Workspace& t, const JointVector& qd,
                                                        const JointVector& qdd) {
     Eigen::Matrix<double, 2, 5> Y;
     Y << qdd(0), (2 * qdd(0) + qdd(1)) * t.c2 - (2 * qd(0) + qd(1)) * qd(1) * t.s2, qdd(1), t.c1,
@@ -87,7 +88,7 @@ class MyArm {
         0, qdd(0) * t.c2 + qd(0) * qd(0) * t.s2, qdd(0) + qdd(1), 0, t.c12;
     return Y;
   }
-  static Eigen::Matrix2d contact_regressor(const Trig& t, const TaskVector& fe) {
+  static Eigen::Matrix2d contact_regressor(const Workspace& t, const TaskVector& fe) {
     const double e1 = -t.s1 * fe(0) + t.c1 * fe(1), e12 = -t.s12 * fe(0) + t.c12 * fe(1);
     Eigen::Matrix2d Y;
     Y << e1, e12, 0, e12;
@@ -106,25 +107,25 @@ class MyArm {
   }
 
   // What the simulator calls: the same functions at the arm's true parameters.
-  TaskVector position(const Trig& t) const {
+  TaskVector position(const Workspace& t) const {
     return {l1 * t.c1 + l2 * t.c12, l1 * t.s1 + l2 * t.s12};
   }
-  Eigen::Matrix2d jacobian(const Trig& t) const { return jacobian(t, theta_k()); }
-  JointMatrix inertia(const Trig& t) const { return inertia(t, theta_d()); }
-  JointVector coriolis(const Trig& t, const JointVector& qd) const {
+  Eigen::Matrix2d jacobian(const Workspace& t) const { return jacobian(t, theta_k()); }
+  JointMatrix inertia(const Workspace& t) const { return inertia(t, theta_d()); }
+  JointVector coriolis(const Workspace& t, const JointVector& qd) const {
     return coriolis(t, qd, theta_d());
   }
-  JointVector gravity(const Trig& t) const { return gravity(t, theta_d()); }
+  JointVector gravity(const Workspace& t) const { return gravity(t, theta_d()); }
   const Friction& friction() const { return friction_; }
 
   // What ictl::check_model also reads, where given: the true parameters, the plant's
   // (dJ/dq qd) qd, and the potential energy whose gradient g must be.
   KinParams kinematic_parameters() const { return theta_k(); }
   DynParams dynamic_parameters() const { return theta_d(); }
-  TaskVector jacobian_dot_qdot(const Trig& t, const JointVector& qd) const {
+  TaskVector jacobian_dot_qdot(const Workspace& t, const JointVector& qd) const {
     return jacobian_dot_qdot(t, qd, theta_k());
   }
-  double potential_energy(const Trig& t) const {
+  double potential_energy(const Workspace& t) const {
     const DynParams d = theta_d();
     return d(3) * t.s1 + d(4) * t.s12;
   }
@@ -157,7 +158,7 @@ int main() try {
   g.lambda = 10;
   g.lambda_a = 1.0 / 60;
   user::MyArm::DynParams theta_d0 = arm.theta_d() * 0.7;  // 30 % low
-  const Law law(ictl::PdPotential<double, 2>({15000, 15000}), g, theta_d0, {0.4, 0.25});
+  const Law law(arm, ictl::PdPotential<double, 2>({15000, 15000}), g, theta_d0, {0.4, 0.25});
 
   // --- Step 4: track a Lissajous curve in free space in the library's simulator. ----------------
   const ictl::LissajousPath<double> path({0.3, 0.25}, 0.1, 3.0, 2.0);

@@ -23,11 +23,11 @@ class MyScara {
   using TaskVector = Eigen::Vector3d;
   using Friction = ictl::JointFriction<double, 3>;
 
-  // Whatever one configuration's functions share: computed once per evaluation by trig(q).
-  struct Trig {
+  // Whatever one configuration's functions share: computed once per evaluation by workspace(q).
+  struct Workspace {
     double s1, c1, s12, c12, s2, c2, q3;
   };
-  static Trig trig(const JointVector& q) {
+  static Workspace workspace(const JointVector& q) {
     return {std::sin(q(0)),
             std::cos(q(0)),
             std::sin(q(0) + q(1)),
@@ -46,10 +46,10 @@ class MyScara {
                           JointVector(6.571, 1.008, 0.7)};
 
   // Kinematics: needed by the controller (position, jacobian) and the simulator.
-  TaskVector position(const Trig& t) const {
+  TaskVector position(const Workspace& t) const {
     return {l1 * t.c1 + l2 * t.c12, l1 * t.s1 + l2 * t.s12, z0 - t.q3};
   }
-  Eigen::Matrix3d jacobian(const Trig& t) const {
+  Eigen::Matrix3d jacobian(const Workspace& t) const {
     Eigen::Matrix3d J;
     J << -l1 * t.s1 - l2 * t.s12, -l2 * t.s12, 0, l1 * t.c1 + l2 * t.c12, l2 * t.c12, 0, 0, 0, -1;
     return J;
@@ -57,7 +57,7 @@ class MyScara {
 
   // Dynamics: gravity for the controller's compensation; inertia, Coriolis and friction for the
   // simulator's plant (and inertia for the Lyapunov function).
-  JointMatrix inertia(const Trig& t) const {
+  JointMatrix inertia(const Workspace& t) const {
     const double a =
         I1 + m1 * lc1 * lc1 + I2 + m2 * (l1 * l1 + lc2 * lc2) + m3 * (l1 * l1 + l2 * l2);
     const double b = l1 * (m2 * lc2 + m3 * l2);
@@ -66,11 +66,11 @@ class MyScara {
     M << a + 2 * b * t.c2, d + b * t.c2, 0, d + b * t.c2, d, 0, 0, 0, m3;
     return M;
   }
-  JointVector coriolis(const Trig& t, const JointVector& qd) const {  // C(q, qd) qd
+  JointVector coriolis(const Workspace& t, const JointVector& qd) const {  // C(q, qd) qd
     const double h = l1 * (m2 * lc2 + m3 * l2) * t.s2;
     return {-h * (2 * qd(0) + qd(1)) * qd(1), h * qd(0) * qd(0), 0};
   }
-  JointVector gravity(const Trig& /*t*/) const { return {0, 0, -g * m3}; }
+  JointVector gravity(const Workspace& /*t*/) const { return {0, 0, -g * m3}; }
   const Friction& friction() const { return joint_friction; }
 
   // The bounds of [SS] Properties 1-2 that the stiffness controller's design check uses.

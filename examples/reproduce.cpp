@@ -338,7 +338,7 @@ void write_singularity_map(const std::string& path) {
       row.add("q2", q2);
       row.add("q3", q3);
       row.add("detJ",
-              arm.jacobian(arm.trig(Eigen::Vector3d(-5 * M_PI / 180, q2, q3))).determinant());
+              arm.jacobian(arm.workspace(Eigen::Vector3d(-5 * M_PI / 180, q2, q3))).determinant());
       csv.end_row();
     }
   }

@@ -24,13 +24,13 @@ struct SimulatedRobot {
     Law::MeasurementType m;
     m.q = s.head<2>();
     m.qd = s.tail<2>();
-    m.x = arm.position(Arm::trig(m.q));
+    m.x = arm.position(Arm::workspace(m.q));
     return m;  // m.fe = 0: free motion
   }
   void send_torque(const Arm::JointVector& tau, double dt) {
     auto f = [&](double, const Eigen::Vector4d& x) {
       Eigen::Vector4d d;
-      d << x.tail<2>(), ictl::forward_dynamics(arm, Arm::trig(x.head<2>()), x.tail<2>(), tau,
+      d << x.tail<2>(), ictl::forward_dynamics(arm, Arm::workspace(x.head<2>()), x.tail<2>(), tau,
                                                Arm::TaskVector::Zero());
       return d;
     };
@@ -48,7 +48,7 @@ int main() try {
   g.Gamma_d << 200, 0.0007, 0.08, 20, 0.15;  g.Gamma_k << 1.2, 1.2;  g.Lambda_k << 50, 50;
   g.lambda = 10;  g.lambda_a = 1.0 / 60;
   // clang-format on
-  const Law law(ictl::PdPotential<double, 2>({15000, 15000}), g,
+  const Law law(Arm(), ictl::PdPotential<double, 2>({15000, 15000}), g,
                 (Arm::DynParams() << 2.0, 0.15, 0.15, 30.0, 1.0).finished(), {0.5, 0.6});
   const ictl::LissajousPath<double> path({0.35, -0.4}, 0.25, 3.0, 2.0);
 

@@ -37,7 +37,7 @@ struct ConstantForce {
 
 Controller paper_controller(ictl::AccelerationSource src = ictl::AccelerationSource::filtered) {
   const auto s = ictl::scenarios::impedance_t2_ring();
-  return Controller(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0, src);
+  return Controller(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0, src);
 }
 
 TEST(AdaptiveImpedance, ClosedLoopIsEquation28a) {
@@ -86,7 +86,7 @@ TEST(AdaptiveImpedance, ClosedLoopIsEquation28a) {
       continue;
     }
     ASSERT_EQ(sig.output.status, ictl::ControlStatus::ok);
-    const auto t = Arm::trig(sig.measurement.q);
+    const auto t = Arm::workspace(sig.measurement.q);
     const Vec2 qd = sig.measurement.qd;
     const Arm::KinParams thk = c.theta_k_hat();
     const Arm::DynParams thd = c.theta_d_hat();
@@ -151,7 +151,7 @@ TEST_P(RejectsInvalidGains, WithAMessageNamingTheCondition) {
   auto s = ictl::scenarios::impedance_t2_ring();
   GetParam().spoil(s);
   try {
-    const Controller c(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0);
+    const Controller c(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0);
     FAIL() << GetParam().what << " was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos)
@@ -205,10 +205,10 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(AdaptiveImpedance, AcceptsThePaperGains) {
   for (const auto& s :
        {ictl::scenarios::impedance_t1_lissajous(), ictl::scenarios::impedance_t2_ring()}) {
-    EXPECT_NO_THROW(Controller(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0)) << s.name;
+    EXPECT_NO_THROW(Controller(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0)) << s.name;
     using TanhLaw = ictl::AdaptiveImpedanceController<Arm, ictl::TanhPotential<double, 2>>;
     EXPECT_NO_THROW(
-        (TanhLaw(ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0)));
+        (TanhLaw(Arm(), ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0)));
   }
 }
 
@@ -228,7 +228,7 @@ TEST(AdaptiveImpedance, SingularEstimatedJacobianGivesAFaultNotANan) {
   const Controller ctrl = paper_controller();
   Controller::MeasurementType m;
   m.q = Vec2(0.3, 0.0);  // sin q2 = 0: J^ singular
-  m.x = Arm::position(Arm::trig(m.q), Arm::table1_kinematics());
+  m.x = Arm::position(Arm::workspace(m.q), Arm::table1_kinematics());
   const auto out = ctrl.evaluate(m, {}, ctrl.initial_state(m));
   EXPECT_EQ(out.status, ictl::ControlStatus::singular_jacobian);
   EXPECT_TRUE(out.u.allFinite());
@@ -246,13 +246,13 @@ TEST(AdaptiveImpedance, ReportsAnIndefiniteInertiaEstimate) {
   ictl::Measurement<double, 2, 2> m;
   m.q = Vec2(0.3, 1.1);
   m.qd = Vec2(0.4, -0.7);
-  m.x = Arm::position(Arm::trig(m.q), Arm::table1_kinematics());
+  m.x = Arm::position(Arm::workspace(m.q), Arm::table1_kinematics());
   ictl::TaskReference<double, 2> ref;
   ref.x = m.x + Vec2(0.01, -0.02);
   for (const bool drop : {false, true}) {
     Controller::Options o;
     o.drop_indefinite_inertia = drop;
-    const Controller law(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+    const Controller law(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                          ictl::AccelerationSource::filtered, o);
     Controller::State st = law.initial_state(m);
     st.v_a() = Vec2(0.1, -0.3);  // alpha != 0, so delta_M qdd is not zero
@@ -262,15 +262,15 @@ TEST(AdaptiveImpedance, ReportsAnIndefiniteInertiaEstimate) {
     // theta_d3 (theta_d1 - theta_d3) < theta_d2^2: det M < 0 at every q2.
     Controller::State bad = st;
     bad.theta_d_hat() << 0.1, 0.5, 0.2, 30.0, 1.0;
-    ASSERT_LT(Arm::inertia(Arm::trig(m.q), bad.theta_d_hat()).determinant(), 0);
+    ASSERT_LT(Arm::inertia(Arm::workspace(m.q), bad.theta_d_hat()).determinant(), 0);
     const auto out = law.evaluate(m, ref, bad);
     EXPECT_FALSE(out.inertia_estimate_positive);
     EXPECT_EQ(out.status, ictl::ControlStatus::ok);
-    const Arm::JointMatrix delta_M =
-        Arm::inertia(Arm::trig(m.q), bad.theta_d_hat()) - Arm::inertia(Arm::trig(m.q), s.theta_d0);
+    const Arm::JointMatrix delta_M = Arm::inertia(Arm::workspace(m.q), bad.theta_d_hat()) -
+                                     Arm::inertia(Arm::workspace(m.q), s.theta_d0);
     // The law as written, recomputed from its own pieces: dropping delta_M differs by it exactly.
     Controller::Options keep;
-    const Controller as_written(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+    const Controller as_written(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                                 ictl::AccelerationSource::filtered, keep);
     const Vec2 u_law = as_written.evaluate(m, ref, bad).u;
     if (drop) {

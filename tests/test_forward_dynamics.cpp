@@ -20,7 +20,7 @@ TEST(ForwardDynamics, InvertsTheInverseDynamicsWithoutCoulombFriction) {
   for (int k = 0; k < 1000; ++k) {
     const Vec2 q(u(gen), u(gen)), qd(u(gen), u(gen)), qdd(10 * u(gen), 10 * u(gen)),
         fe(u(gen), u(gen));
-    const auto t = Arm::trig(q);
+    const auto t = Arm::workspace(q);
     const Vec2 tau = arm.inertia(t) * qdd + arm.coriolis(t, qd) + arm.gravity(t) +
                      viscous.viscous().cwiseProduct(qd) + arm.jacobian(t).transpose() * fe;
     EXPECT_LT((ictl::forward_dynamics(arm, t, qd, tau, fe) - qdd).norm(), 1e-9 * (1 + qdd.norm()));
@@ -29,7 +29,7 @@ TEST(ForwardDynamics, InvertsTheInverseDynamicsWithoutCoulombFriction) {
 
 TEST(ForwardDynamics, SlidingJointsSeeTheirCoulombLevelInEachDirection) {
   const Arm arm;  // Section 5 friction: 7.17 N m for qd1 > 0, 8.049 N m for qd1 < 0
-  const auto t = Arm::trig(Vec2(0.3, 1.0));
+  const auto t = Arm::workspace(Vec2(0.3, 1.0));
   for (double s : {+1.0, -1.0}) {
     const Vec2 qd(s * 0.5, s * 0.5);
     const Vec2 tau = arm.coriolis(t, qd) + arm.gravity(t);  // no net drive besides friction
@@ -43,7 +43,7 @@ TEST(ForwardDynamics, SlidingJointsSeeTheirCoulombLevelInEachDirection) {
 
 TEST(ForwardDynamics, AJointAtRestSticksBelowItsCoulombLevelAndSlipsAbove) {
   const Arm arm;
-  const auto t = Arm::trig(Vec2(0.3, 1.0));
+  const auto t = Arm::workspace(Vec2(0.3, 1.0));
   const Vec2 hold = arm.gravity(t);
   // Extra torque on joint 1 within +-7.17 (positive) / 8.049 (negative): both joints stay.
   for (double extra : {5.0, 7.0, -8.0}) {

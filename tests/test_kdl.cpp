@@ -23,7 +23,7 @@ TEST(Kdl, TwoLinkArmClosedFormMatchesKdl) {
   std::uniform_real_distribution<double> u(-3, 3);
   for (int k = 0; k < 1000; ++k) {
     const Eigen::Vector2d q(u(gen), u(gen)), qd(u(gen), u(gen)), qdd(u(gen), u(gen));
-    const auto t = Arm::trig(q);
+    const auto t = Arm::workspace(q);
     Eigen::Matrix2d M;
     Eigen::Vector2d c, g, tau;
     kdl.inertia(q, M);
@@ -45,7 +45,7 @@ TEST(Kdl, RotradiClosedFormMatchesKdl) {
   std::uniform_real_distribution<double> u(-3, 3);
   for (int k = 0; k < 1000; ++k) {
     const Eigen::Vector3d q(u(gen), u(gen), u(gen)), qd(u(gen), u(gen), u(gen));
-    const auto t = r.trig(q);
+    const auto t = r.workspace(q);
     Eigen::Matrix3d M;
     Eigen::Vector3d c, g;
     kdl.inertia(q, M);

@@ -63,7 +63,8 @@ Trace run(const ictl::scenarios::ImpedanceScenario& s, double duration, double h
   using Traj = ictl::LissajousPath<double>;
   using Loop = ictl::ClosedLoop<Arm, Ctrl, ictl::FreeSpace<double, 2>, Traj>;
   const Arm plant(Arm::table1_kinematics(), Arm::table1_dynamics(), Arm::Friction());
-  const Ctrl ctrl(Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0, ictl::AccelerationSource::measured);
+  const Ctrl ctrl(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                  ictl::AccelerationSource::measured);
   const Traj traj(s.x_o, s.rho, s.omega_a, s.omega_b);
   typename Loop::Options opt;
   opt.measured_acceleration = true;
@@ -71,7 +72,7 @@ Trace run(const ictl::scenarios::ImpedanceScenario& s, double duration, double h
 
   const auto r0 = traj.at(0.0);
   const Vec2 q0 = *Arm::inverse_kinematics(r0.x, Arm::table1_kinematics(), ictl::Elbow::positive);
-  const Vec2 qd0 = plant.jacobian(Arm::trig(q0)).inverse() * r0.xd;
+  const Vec2 qd0 = plant.jacobian(Arm::workspace(q0)).inverse() * r0.xd;
 
   ictl::SimulationSettings set;
   set.step = h;
@@ -95,9 +96,9 @@ Trace run(const ictl::scenarios::ImpedanceScenario& s, double duration, double h
     const Vec2 Wek = Wk * ek;
     const double paper_rate = -xi.dot(grad) - zeta.dot((g.K_D - g.M_d).cwiseProduct(zeta)) -
                               Wek.dot(g.Lambda_k.cwiseProduct(Wek));  // (32)
-    const auto trig = Arm::trig(sig.measurement.q);
+    const auto ws = Arm::workspace(sig.measurement.q);
     const Vec2 delta =
-        (Arm::jacobian(trig, c.theta_k_hat()) - plant.jacobian(trig)) * sig.measurement.qd;
+        (Arm::jacobian(ws, c.theta_k_hat()) - plant.jacobian(ws)) * sig.measurement.qd;
     const double omitted = delta.dot(g.K_D.cwiseProduct(xi) + g.M_d.cwiseProduct(zeta) + grad);
     const double rate = paper_rate + omitted;
     if (k == 0) {

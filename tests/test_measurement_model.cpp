@@ -196,7 +196,7 @@ TEST(MeasurementModel, TheStiffnessTorqueBoundHoldsUnderAnySensorError) {
     set.substeps = 10;
     set.duration = s.duration;
     ictl::simulate_sampled(loop, X0, set, sensor, [&](const auto& k) {
-      const auto t = arm.trig(k.measured.q);
+      const auto t = arm.workspace(k.measured.q);
       const Vec3 unclipped = arm.jacobian(t).transpose() * k.output.u_x + arm.gravity(t);
       worst = std::max(worst, unclipped.cwiseAbs().cwiseQuotient(s.T).maxCoeff());
       EXPECT_LT((unclipped - k.output.u).norm(), 1e-9) << "the clip engaged at t = " << k.t;

@@ -44,14 +44,14 @@ TEST(ModelCheck, RotradiPassesEveryIdentity) {
 // --- Mutants: each breaks one thing, and the check naming it fails (and only the expected ones).
 
 struct KinRegressorOff : Arm {
-  static KinRegressor kinematic_regressor(const Trig& t, const JointVector& qd) {
+  static KinRegressor kinematic_regressor(const Workspace& t, const JointVector& qd) {
     KinRegressor Y = Arm::kinematic_regressor(t, qd);
     Y(1, 1) *= 1.001;
     return Y;
   }
 };
 struct DynRegressorOff : Arm {
-  static DynRegressor dynamic_regressor(const Trig& t, const JointVector& qd,
+  static DynRegressor dynamic_regressor(const Workspace& t, const JointVector& qd,
                                         const JointVector& qdd) {
     DynRegressor Y = Arm::dynamic_regressor(t, qd, qdd);
     Y(0, 3) = 0;  // gravity of link 1 missing
@@ -59,7 +59,7 @@ struct DynRegressorOff : Arm {
   }
 };
 struct ContactRegressorOff : Arm {
-  static ContactRegressor contact_regressor(const Trig& t, const TaskVector& fe) {
+  static ContactRegressor contact_regressor(const Workspace& t, const TaskVector& fe) {
     ContactRegressor Y = Arm::contact_regressor(t, fe);
     Y(1, 1) = -Y(1, 1);
     return Y;
@@ -67,25 +67,26 @@ struct ContactRegressorOff : Arm {
 };
 struct JacobianOff : Arm {
   using Arm::jacobian;
-  Jacobian jacobian(const Trig& t) const {  // the plant's J only: the regressor identities hold
-    Jacobian J = Arm::jacobian(t);          // against J(theta) but not against dK/dq
+  Jacobian jacobian(
+      const Workspace& t) const {   // the plant's J only: the regressor identities hold
+    Jacobian J = Arm::jacobian(t);  // against J(theta) but not against dK/dq
     J(0, 1) *= 1.01;
     return J;
   }
 };
 struct JacobianDotOff : Arm {
   using Arm::jacobian_dot_qdot;
-  TaskVector jacobian_dot_qdot(const Trig& t, const JointVector& qd) const {
+  TaskVector jacobian_dot_qdot(const Workspace& t, const JointVector& qd) const {
     return Arm::jacobian_dot_qdot(t, qd) * 0.5;
   }
 };
 struct GravityOff : Arm {
   using Arm::potential_energy;
-  Scalar potential_energy(const Trig& t) const { return 1.1 * Arm::potential_energy(t); }
+  Scalar potential_energy(const Workspace& t) const { return 1.1 * Arm::potential_energy(t); }
 };
 struct InertiaIndefinite : Arm {
   using Arm::inertia;
-  JointMatrix inertia(const Trig& t) const {
+  JointMatrix inertia(const Workspace& t) const {
     JointMatrix M = Arm::inertia(t);
     M(1, 1) = -M(1, 1);
     return M;
@@ -93,7 +94,7 @@ struct InertiaIndefinite : Arm {
 };
 struct CoriolisOff : Arm {
   using Arm::coriolis;
-  JointVector coriolis(const Trig& t, const JointVector& qd) const {
+  JointVector coriolis(const Workspace& t, const JointVector& qd) const {
     return Arm::coriolis(t, qd) * 2.0;  // a scaled C qd still gives qd^T C qd = 1/2 qd^T Mdot qd
   }                                     // only when it is the Christoffel vector
 };
@@ -101,7 +102,7 @@ struct ScaraBoundsOff : ictl::Scara<> {
   JointVector jacobian_bound() const { return JointVector(0.8, 0.45, 1.0); }  // l1 + l2 = 0.9
 };
 struct ScaraCoriolisMatrixOff : ictl::Scara<> {
-  JointMatrix coriolis_matrix(const Trig& t, const JointVector& qd) const {
+  JointMatrix coriolis_matrix(const Workspace& t, const JointVector& qd) const {
     return ictl::Scara<>::coriolis_matrix(t, qd).transpose();  // same for qd = 0 only
   }
 };

@@ -52,7 +52,7 @@ TEST(MuJoCo, TwoLinkArmModelIsTheClosedForm) {
   expect_same_dynamics<2>(
       plant,
       [&](const Vec2& q, const Vec2& qd, Eigen::Matrix2d& M, Vec2& b) {
-        const auto t = Arm::trig(q);
+        const auto t = Arm::workspace(q);
         M = Arm::inertia(t, theta);
         b = Arm::coriolis(t, qd, theta) + Arm::gravity(t, theta);
       },
@@ -62,7 +62,7 @@ TEST(MuJoCo, TwoLinkArmModelIsTheClosedForm) {
   Vec2 x;
   Eigen::Matrix2d J;
   plant.kinematics(x, J);
-  const auto t = Arm::trig(Vec2(0.3, 1.2));
+  const auto t = Arm::workspace(Vec2(0.3, 1.2));
   EXPECT_LT((x - Arm::position(t, Arm::table1_kinematics())).norm(), 1e-12);
   EXPECT_LT((J - Arm::jacobian(t, Arm::table1_kinematics())).norm(), 1e-12);
 }
@@ -74,7 +74,7 @@ TEST(MuJoCo, ScaraModelReproducesThePrintedDynamics) {
   expect_same_dynamics<3>(
       plant,
       [&](const Vec3& q, const Vec3& qd, Eigen::Matrix3d& M, Vec3& b) {
-        const auto t = s.trig(q);
+        const auto t = s.workspace(q);
         M = s.inertia(t);
         b = s.coriolis(t, qd) + s.gravity(t);
       },
@@ -93,7 +93,7 @@ TEST(MuJoCo, RotradiModelIsTheReconstruction) {
   expect_same_dynamics<3>(
       plant,
       [&](const Vec3& q, const Vec3& qd, Eigen::Matrix3d& M, Vec3& b) {
-        const auto t = r.trig(q);
+        const auto t = r.workspace(q);
         M = r.inertia(t);
         b = r.coriolis(t, qd) + r.gravity(t);
       },
@@ -102,7 +102,7 @@ TEST(MuJoCo, RotradiModelIsTheReconstruction) {
   Vec3 x;
   Eigen::Matrix3d J;
   plant.kinematics(x, J);
-  const auto t = r.trig(Vec3(-5, 95, -95) * M_PI / 180);
+  const auto t = r.workspace(Vec3(-5, 95, -95) * M_PI / 180);
   EXPECT_LT((x - r.position(t)).norm(), 1e-12);
   EXPECT_LT((J - r.jacobian(t)).norm(), 1e-12);
 }

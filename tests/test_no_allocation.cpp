@@ -63,7 +63,7 @@ TEST(NoAllocation, TwoLinkArmModelFunctions) {
   const Arm arm;
   const Vec2 q(0.3, 1.1), qd(0.5, -0.7), qdd(2.0, 1.0), fe(1.0, -2.0);
   AllocationScope scope;
-  const auto t = Arm::trig(q);
+  const auto t = Arm::workspace(q);
   keep(Arm::position(t, arm.kinematic_parameters()));
   keep(Arm::jacobian(t, arm.kinematic_parameters()));
   keep(Arm::jacobian_dot_qdot(t, qd, arm.kinematic_parameters()));
@@ -85,7 +85,7 @@ template <class Robot>
 void expect_robot_allocation_free(const Robot& r) {
   const Vec3 q(0.3, 1.1, -0.4), qd(0.5, -0.7, 0.2);
   AllocationScope scope;
-  const auto t = r.trig(q);
+  const auto t = r.workspace(q);
   keep(r.position(t));
   keep(r.jacobian(t));
   keep(r.inertia(t));
@@ -123,10 +123,10 @@ TEST(NoAllocation, AdaptiveImpedanceEvaluateComputeAndStep) {
   using Arm = ictl::TwoLinkArm<double>;
   const auto s = ictl::scenarios::impedance_t2_ring();
   for (auto src : {ictl::AccelerationSource::filtered, ictl::AccelerationSource::measured}) {
-    const ictl::AdaptiveImpedanceController<Arm> law(ictl::PdPotential<double, 2>(s.K_P), s.gains,
-                                                     s.theta_d0, s.theta_k0, src);
+    const ictl::AdaptiveImpedanceController<Arm> law(Arm(), ictl::PdPotential<double, 2>(s.K_P),
+                                                     s.gains, s.theta_d0, s.theta_k0, src);
     const ictl::AdaptiveImpedanceController<Arm, ictl::TanhPotential<double, 2>> tanh_law(
-        ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0, src);
+        Arm(), ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0, src);
     ictl::Measurement<double, 2, 2> m;
     m.q = Vec2(0.2, 0.9);
     m.qd = Vec2(0.1, -0.3);
@@ -166,7 +166,7 @@ TEST(NoAllocation, SaturatingStiffnessEvaluateComputeAndStep) {
     ictl::Measurement<double, 3, 3> m;
     m.q = Vec3(-0.1, 1.6, -1.6);
     m.qd = Vec3(0.1, 0.2, -0.3);
-    m.x = ictl::Rotradi<>().position(ictl::Rotradi<>::trig(m.q));
+    m.x = ictl::Rotradi<>().position(ictl::Rotradi<>::workspace(m.q));
     ictl::TaskReference<double, 3> ref;
     ref.x = Vec3(0.2881, 0.4483, -0.4755);
     AllocationScope scope;
@@ -196,18 +196,18 @@ TEST(NoAllocation, OneClosedLoopRk4StepOfEachScenarioKind) {
     using Arm = ictl::TwoLinkArm<double>;
     using Law = ictl::AdaptiveImpedanceController<Arm>;
     using Loop = ictl::ClosedLoop<Arm, Law, ictl::RingSurface<double>, ictl::CirclePath<double>>;
-    const Loop loop(Arm(),
-                    Law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0),
-                    ictl::RingSurface<double>(s.x_o, s.rho_e, s.k_e),
-                    ictl::CirclePath<double>(s.x_o, s.rho, s.omega_a));
+    const Loop loop(
+        Arm(), Law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0),
+        ictl::RingSurface<double>(s.x_o, s.rho_e, s.k_e),
+        ictl::CirclePath<double>(s.x_o, s.rho, s.omega_a));
     expect_rk4_step_allocation_free(
         loop, loop.initial_state(ictl::scenarios::initial_joints(s), Vec2::Zero()));
     // The proof's loop, with the algebraic loop in qdd solved.
     Loop::Options opt;
     opt.measured_acceleration = true;
     const Loop ideal(Arm(Arm::table1_kinematics(), Arm::table1_dynamics(), Arm::Friction()),
-                     Law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
-                         ictl::AccelerationSource::measured),
+                     Law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0,
+                         s.theta_k0, ictl::AccelerationSource::measured),
                      ictl::RingSurface<double>(s.x_o, s.rho_e, s.k_e),
                      ictl::CirclePath<double>(s.x_o, s.rho, s.omega_a), opt);
     expect_rk4_step_allocation_free(

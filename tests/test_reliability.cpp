@@ -105,7 +105,7 @@ TEST(Validation, EveryConstructorNamesTheParameterItsValueAndTheCondition) {
 
   // The closed loop's actuator limits.
   const auto s = ictl::scenarios::impedance_t1_lissajous();
-  const Impedance law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0);
+  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0);
   using Loop =
       ictl::ClosedLoop<Arm, Impedance, ictl::FreeSpace<double, 2>, ictl::LissajousPath<double>>;
   Loop::Options lo;
@@ -149,11 +149,13 @@ TEST(Validation, EveryGainLeftUnsetIsRejectedByName) {
   for (const auto& [name, forget] : impedance) {
     Impedance::Gains g = s.gains;
     forget(g);
-    EXPECT_REJECTED(Impedance(ictl::PdPotential<double, 2>(s.K_P), g, s.theta_d0, s.theta_k0),
-                    std::string(name) + " was not set");
+    EXPECT_REJECTED(
+        Impedance(Arm(), ictl::PdPotential<double, 2>(s.K_P), g, s.theta_d0, s.theta_k0),
+        std::string(name) + " was not set");
   }
-  EXPECT_REJECTED(Impedance(ictl::PdPotential<double, 2>(s.K_P), fresh, s.theta_d0, s.theta_k0),
-                  "M_d was not set");
+  EXPECT_REJECTED(
+      Impedance(Arm(), ictl::PdPotential<double, 2>(s.K_P), fresh, s.theta_d0, s.theta_k0),
+      "M_d was not set");
 
   using Sat = ictl::LinearTanhSaturation<double>;
   using SatD = ictl::HardSaturation<double>;
@@ -193,7 +195,7 @@ TEST(Validation, ControllerSafetyOptions) {
   auto make = [&](auto edit) {
     Impedance::Options o;
     edit(o);
-    Impedance(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+    Impedance(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
               ictl::AccelerationSource::filtered, o);
   };
   EXPECT_REJECTED(make([](auto& o) { o.torque_limit(0) = -1; }),
@@ -331,7 +333,7 @@ TEST(Faults, ImpedanceScenarioRidesThroughFaultyReadings) {
   const Arm plant;
   Impedance::Options o;
   o.torque_limit = Vec2(150, 15);
-  const Impedance law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                       ictl::AccelerationSource::filtered, o);
   using Loop =
       ictl::ClosedLoop<Arm, Impedance, ictl::RingSurface<double>, ictl::CirclePath<double>>;
@@ -385,7 +387,7 @@ TEST(Singularity, ArmDrivenThroughFullStretchStaysDefined) {
   const auto s = ictl::scenarios::impedance_t1_lissajous();
   Impedance::Options o;
   o.torque_limit = Vec2(150, 15);
-  const Impedance law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0,
+  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0,
                       Arm::table1_kinematics(), ictl::AccelerationSource::filtered, o);
   using Loop =
       ictl::ClosedLoop<Arm, Impedance, ictl::FreeSpace<double, 2>, ictl::LissajousPath<double>>;
@@ -423,7 +425,7 @@ TEST(Projection, EstimatesStayInTheirBox) {
   o.theta_d_max(0) = 4.0;
   o.theta_k_min = Vec2(0.4, 0.4);
   o.theta_k_max = Vec2(0.55, 0.65);
-  const Impedance law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                       ictl::AccelerationSource::filtered, o);
   using Loop =
       ictl::ClosedLoop<Arm, Impedance, ictl::FreeSpace<double, 2>, ictl::LissajousPath<double>>;
@@ -455,7 +457,7 @@ TEST(Divergence, TheSimulatorNamesTheTimeAndTheVariable) {
   const auto s = ictl::scenarios::impedance_t2_ring();
   Impedance::Options o;
   o.bounds.q = o.bounds.qd = o.bounds.x = o.bounds.fe = o.bounds.qdd = 1e300;
-  const Impedance law(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                       ictl::AccelerationSource::filtered, o);
   using Loop =
       ictl::ClosedLoop<Arm, Impedance, ictl::RingSurface<double>, ictl::CirclePath<double>>;
@@ -574,10 +576,10 @@ TEST(RandomInputs, EveryControllerStepIsFiniteAndWithinItsLimits) {
   const auto s = ictl::scenarios::impedance_t2_ring();
   Impedance::Options o;
   o.torque_limit = Vec2(150, 15);
-  const Impedance pd(ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+  const Impedance pd(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                      ictl::AccelerationSource::filtered, o);
   const ictl::AdaptiveImpedanceController<Arm, ictl::TanhPotential<double, 2>> tanh_law(
-      ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+      Arm(), ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
       ictl::AccelerationSource::filtered,
       ictl::AdaptiveImpedanceController<Arm, ictl::TanhPotential<double, 2>>::Options(o));
   ictl::Measurement<double, 2, 2> m0;

@@ -69,7 +69,7 @@ void check_bound(const Robot& robot, const Vec3& T, ictl::StiffnessForm form, un
       typename Law<Robot>::MeasurementType m;
       m.q = Vec3(sym(gen), sym(gen), sym(gen)) * 10;
       m.qd = Vec3(sym(gen), sym(gen), sym(gen)) * std::pow(10.0, 3 * unit(gen));
-      m.x = robot.position(robot.trig(m.q));
+      m.x = robot.position(robot.workspace(m.q));
       m.fe = Vec3(sym(gen), sym(gen), sym(gen)) * 1000;  // the law does not use f_e: no effect
       typename Law<Robot>::Reference ref;
       ref.x = m.x + Vec3(sym(gen), sym(gen), sym(gen)) * std::pow(10.0, -3 + 4 * unit(gen));
@@ -109,7 +109,7 @@ TEST(SaturatingStiffness, TheTwoFormsAreTheirEquations) {
     Law<ictl::Rotradi<>>::MeasurementType m;
     m.q = 3 * Vec3(u(gen), u(gen), u(gen));
     m.qd = 2 * Vec3(u(gen), u(gen), u(gen));
-    const auto t = r.trig(m.q);
+    const auto t = r.workspace(m.q);
     m.x = r.position(t);
     Law<ictl::Rotradi<>>::Reference ref;
     ref.x = m.x + 0.05 * Vec3(u(gen), u(gen), u(gen));

@@ -22,7 +22,7 @@ Mat3 numeric_jacobian(const Robot& r, const Vec3& q) {
   const double h = 1e-6;
   for (int j = 0; j < 3; ++j) {
     const Vec3 dq = h * Vec3::Unit(j);
-    J.col(j) = (r.position(r.trig(q + dq)) - r.position(r.trig(q - dq))) / (2 * h);
+    J.col(j) = (r.position(r.workspace(q + dq)) - r.position(r.workspace(q - dq))) / (2 * h);
   }
   return J;
 }
@@ -31,10 +31,11 @@ Mat3 numeric_jacobian(const Robot& r, const Vec3& q) {
 template <class Robot>
 void expect_christoffel(const Robot& r, const Vec3& q, const Vec3& qd) {
   const double h = 1e-6;
-  const Mat3 Mdot = (r.inertia(r.trig(q + h * qd)) - r.inertia(r.trig(q - h * qd))) / (2 * h);
-  const Mat3 N = Mdot - 2 * r.coriolis_matrix(r.trig(q), qd);
+  const Mat3 Mdot =
+      (r.inertia(r.workspace(q + h * qd)) - r.inertia(r.workspace(q - h * qd))) / (2 * h);
+  const Mat3 N = Mdot - 2 * r.coriolis_matrix(r.workspace(q), qd);
   EXPECT_LT((N + N.transpose()).norm(), 1e-7 * (1 + Mdot.norm()));
-  EXPECT_LT((r.coriolis_matrix(r.trig(q), qd) * qd - r.coriolis(r.trig(q), qd)).norm(),
+  EXPECT_LT((r.coriolis_matrix(r.workspace(q), qd) * qd - r.coriolis(r.workspace(q), qd)).norm(),
             1e-12 * (1 + qd.squaredNorm()));
 }
 
@@ -44,13 +45,14 @@ template <class Robot>
 void expect_task_space_property4(const Robot& r, const Vec3& q, const Vec3& qd) {
   const double h = 1e-6;
   auto Mx = [&](const Vec3& qq) {
-    const auto t = r.trig(qq);
+    const auto t = r.workspace(qq);
     const Mat3 Jinv = r.jacobian(t).inverse();
     return Mat3(Jinv.transpose() * r.inertia(t) * Jinv);
   };
-  const auto t = r.trig(q);
+  const auto t = r.workspace(q);
   const Mat3 J = r.jacobian(t), Jinv = J.inverse();
-  const Mat3 Jdot = (r.jacobian(r.trig(q + h * qd)) - r.jacobian(r.trig(q - h * qd))) / (2 * h);
+  const Mat3 Jdot =
+      (r.jacobian(r.workspace(q + h * qd)) - r.jacobian(r.workspace(q - h * qd))) / (2 * h);
   const Mat3 Mdot_x = (Mx(q + h * qd) - Mx(q - h * qd)) / (2 * h);
   const Mat3 Cx = (Jinv.transpose() * r.coriolis_matrix(t, qd) - Mx(q) * Jdot) * Jinv;
   const Vec3 xd = J * qd;
@@ -62,7 +64,7 @@ void expect_task_space_property4(const Robot& r, const Vec3& q, const Vec3& qd) 
 
 TEST(Scara, InitialJointPositionGivesThePapersInitialPoint) {
   const ictl::Scara<> s;
-  const Vec3 x = s.position(s.trig(Vec3(111.08 * kDeg, -110.46 * kDeg, 0.56)));
+  const Vec3 x = s.position(s.workspace(Vec3(111.08 * kDeg, -110.46 * kDeg, 0.56)));
   EXPECT_LT((x - Vec3(0.2881, 0.4248, -0.4108)).cwiseAbs().maxCoeff(), 1e-4);
 }
 
@@ -72,8 +74,8 @@ TEST(Scara, JacobianIsThePrintedOneAndTheDerivativeOfTheKinematics) {
   std::uniform_real_distribution<double> u(-M_PI, M_PI);
   for (int k = 0; k < 500; ++k) {
     const Vec3 q(u(gen), u(gen), u(gen) / 10);
-    EXPECT_LT((s.jacobian(s.trig(q)) - numeric_jacobian(s, q)).norm(), 1e-8);
-    EXPECT_EQ(s.jacobian(s.trig(q))(2, 2), -1.0);
+    EXPECT_LT((s.jacobian(s.workspace(q)) - numeric_jacobian(s, q)).norm(), 1e-8);
+    EXPECT_EQ(s.jacobian(s.workspace(q))(2, 2), -1.0);
   }
 }
 
@@ -87,9 +89,9 @@ TEST(Scara, DynamicsAsPrintedHaveTheChristoffelProperty) {
     if (std::abs(std::sin(q(1))) > 0.1) {
       expect_task_space_property4(s, q, qd);
     }
-    EXPECT_GT(s.inertia(s.trig(q)).llt().info() == Eigen::Success, 0);
+    EXPECT_GT(s.inertia(s.workspace(q)).llt().info() == Eigen::Success, 0);
   }
-  EXPECT_NEAR(s.gravity(s.trig(Vec3::Zero()))(2), -9.81 * 1.16, 1e-12);
+  EXPECT_NEAR(s.gravity(s.workspace(Vec3::Zero()))(2), -9.81 * 1.16, 1e-12);
 }
 
 TEST(Scara, BoundsFoundBySamplingAreThePapers) {
@@ -98,7 +100,7 @@ TEST(Scara, BoundsFoundBySamplingAreThePapers) {
   for (int i = 0; i < 200; ++i) {
     for (int j = 0; j < 200; ++j) {
       const Vec3 q(2 * M_PI * i / 200, 2 * M_PI * j / 200, 0.3);
-      const auto t = s.trig(q);
+      const auto t = s.workspace(q);
       Bg = Bg.cwiseMax(s.gravity(t).cwiseAbs());
       BJ = BJ.cwiseMax(s.jacobian(t).colwise().norm().transpose());
     }
@@ -113,16 +115,16 @@ TEST(Scara, BoundsFoundBySamplingAreThePapers) {
 
 TEST(Rotradi, PaperPointsSingularityAndBounds) {
   const ictl::Rotradi<> r;
-  const Vec3 x0 = r.position(r.trig(Vec3(-5, 95, -95) * kDeg));
+  const Vec3 x0 = r.position(r.workspace(Vec3(-5, 95, -95) * kDeg));
   EXPECT_LT((x0 - Vec3(0.2881, 0.4248, -0.4108)).cwiseAbs().maxCoeff(), 1e-4);
-  EXPECT_NEAR(r.jacobian(r.trig(Vec3(-5, 45, -90) * kDeg)).determinant(), 0.0, 1e-15);
-  EXPECT_GT(std::abs(r.jacobian(r.trig(Vec3(-5, 55, -85) * kDeg)).determinant()), 1e-3);
+  EXPECT_NEAR(r.jacobian(r.workspace(Vec3(-5, 45, -90) * kDeg)).determinant(), 0.0, 1e-15);
+  EXPECT_GT(std::abs(r.jacobian(r.workspace(Vec3(-5, 55, -85) * kDeg)).determinant()), 1e-3);
 
   Vec3 Bg = Vec3::Zero(), BJ = Vec3::Zero();
   for (int i = 0; i < 180; ++i) {
     for (int j = 0; j < 180; ++j) {
       const Vec3 q(0.3 * i, 2 * M_PI * i / 180, 2 * M_PI * j / 180);
-      const auto t = r.trig(q);
+      const auto t = r.workspace(q);
       Bg = Bg.cwiseMax(r.gravity(t).cwiseAbs());
       BJ = BJ.cwiseMax(r.jacobian(t).colwise().norm().transpose());
     }
@@ -141,7 +143,7 @@ TEST(Rotradi, JacobianIsTheDerivativeOfTheKinematicsAndItsDeterminantIsClosedFor
   std::uniform_real_distribution<double> u(-M_PI, M_PI);
   for (int k = 0; k < 1000; ++k) {
     const Vec3 q(u(gen), u(gen), u(gen));
-    const auto t = r.trig(q);
+    const auto t = r.workspace(q);
     EXPECT_LT((r.jacobian(t) - numeric_jacobian(r, q)).norm(), 1e-8);
     // det J = -l2 l3 r sin q3 with r = l2 sin q2 + l3 sin q23: singular at r = 0 or q3 = 0, pi.
     const double reach = 0.45 * std::sin(q(1)) + 0.45 * std::sin(q(1) + q(2));
@@ -210,7 +212,7 @@ TEST(Rotradi, DynamicsAgreeWithANumericalLagrangianOfTheBodies) {
   const double h = 1e-4;
   for (int k = 0; k < 200; ++k) {
     const Vec3 q(u(gen), u(gen), u(gen)), qd(u(gen), u(gen), u(gen));
-    const auto t = r.trig(q);
+    const auto t = r.workspace(q);
     const Mat3 Mn = body.inertia(q);
     EXPECT_LT((r.inertia(t) - Mn).norm(), 1e-7 * Mn.norm()) << "M at q = " << q.transpose();
     Vec3 g, grad;
@@ -234,10 +236,10 @@ TEST(Rotradi, ChristoffelFormSatisfiesProperty4) {
   for (int k = 0; k < 500; ++k) {
     const Vec3 q(u(gen), u(gen), u(gen)), qd(u(gen), u(gen), u(gen));
     expect_christoffel(r, q, qd);
-    if (std::abs(r.jacobian(r.trig(q)).determinant()) > 1e-2) {
+    if (std::abs(r.jacobian(r.workspace(q)).determinant()) > 1e-2) {
       expect_task_space_property4(r, q, qd);
     }
-    EXPECT_EQ(r.inertia(r.trig(q)).llt().info(), Eigen::Success);
+    EXPECT_EQ(r.inertia(r.workspace(q)).llt().info(), Eigen::Success);
   }
 }
 

@@ -42,7 +42,7 @@ std::vector<Sample> simulate(const StiffnessScenario& s) {
   std::vector<Sample> out;
   auto observe = [&](const auto& loop, const auto& sig) {
     const auto& ctrl = loop.controller();
-    const auto t = loop.plant().trig(sig.measurement.q);
+    const auto t = loop.plant().workspace(sig.measurement.q);
     const double V =
         ctrl.lyapunov(sig.measurement, sig.reference, sig.output, loop.environment());  // (29)
     const Vec3 sP = ctrl.proportional_action(sig.output.xbar);
@@ -134,7 +134,7 @@ TEST(StiffnessTest1, ScaraRestsWhereTheResidualTorqueIsInsideItsFrictionBand) {
   const auto s = ictl::scenarios::stiffness_t1_scara();
   const auto& end = trace(s).back();
   const ictl::Scara<> scara;
-  const Vec3 tau_res = scara.jacobian(scara.trig(end.q)).transpose() * (end.fe + end.sP);
+  const Vec3 tau_res = scara.jacobian(scara.workspace(end.q)).transpose() * (end.fe + end.sP);
   std::printf("residual joint torque = (%.3g, %.3g, %.3g), |qd| = %.3g\n", tau_res(0), tau_res(1),
               tau_res(2), end.qd.norm());
   EXPECT_LT(end.qd.norm(), 1e-3);

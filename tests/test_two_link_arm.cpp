@@ -39,7 +39,7 @@ TEST(TwoLinkArm, DynamicRegressorReproducesInverseDynamics) {
   for (int k = 0; k < kSamples; ++k) {
     const Vec2 q = rnd.vec2(-M_PI, M_PI), qd = rnd.vec2(-5, 5), qdd = rnd.vec2(-50, 50);
     const Arm::DynParams theta = rnd.dyn();  // linear in theta: any values, not only physical ones
-    const auto t = Arm::trig(q);
+    const auto t = Arm::workspace(q);
     const Vec2 lhs =
         Arm::inertia(t, theta) * qdd + Arm::coriolis(t, qd, theta) + Arm::gravity(t, theta);
     const Vec2 rhs = Arm::dynamic_regressor(t, qd, qdd) * theta;
@@ -52,7 +52,7 @@ TEST(TwoLinkArm, KinematicRegressorReproducesTaskVelocity) {
   for (int k = 0; k < kSamples; ++k) {
     const Vec2 q = rnd.vec2(-M_PI, M_PI), qd = rnd.vec2(-5, 5);
     const Arm::KinParams theta(rnd.uniform(0.1, 1), rnd.uniform(0.1, 1));
-    const auto t = Arm::trig(q);
+    const auto t = Arm::workspace(q);
     const Vec2 lhs = Arm::jacobian(t, theta) * qd;
     EXPECT_LT((lhs - Arm::kinematic_regressor(t, qd) * theta).norm(), 1e-14 * (1 + lhs.norm()));
   }
@@ -63,7 +63,7 @@ TEST(TwoLinkArm, ContactRegressorReproducesContactTorque) {
   for (int k = 0; k < kSamples; ++k) {
     const Vec2 q = rnd.vec2(-M_PI, M_PI), fe = rnd.vec2(-100, 100);
     const Arm::KinParams theta(rnd.uniform(0.1, 1), rnd.uniform(0.1, 1));
-    const auto t = Arm::trig(q);
+    const auto t = Arm::workspace(q);
     const Vec2 lhs = Arm::jacobian(t, theta).transpose() * fe;
     EXPECT_LT((lhs - Arm::contact_regressor(t, fe) * theta).norm(), 1e-13 * (1 + lhs.norm()));
   }
@@ -75,11 +75,12 @@ TEST(TwoLinkArm, JacobianMatchesFiniteDifferenceOfKinematics) {
   constexpr double h = 1e-6;
   for (int s = 0; s < kSamples; ++s) {
     const Vec2 q = rnd.vec2(-M_PI, M_PI);
-    const Arm::Jacobian J = Arm::jacobian(Arm::trig(q), k);
+    const Arm::Jacobian J = Arm::jacobian(Arm::workspace(q), k);
     for (int j = 0; j < 2; ++j) {
       const Vec2 dq = h * Vec2::Unit(j);
       const Vec2 fd =
-          (Arm::position(Arm::trig(q + dq), k) - Arm::position(Arm::trig(q - dq), k)) / (2 * h);
+          (Arm::position(Arm::workspace(q + dq), k) - Arm::position(Arm::workspace(q - dq), k)) /
+          (2 * h);
       EXPECT_LT((J.col(j) - fd).norm(), 1e-8) << "column " << j << " at q = " << q.transpose();
     }
   }
@@ -92,10 +93,11 @@ TEST(TwoLinkArm, JacobianDotQdotMatchesFiniteDifferenceAlongMotion) {
   for (int s = 0; s < kSamples; ++s) {
     const Vec2 q = rnd.vec2(-M_PI, M_PI), qd = rnd.vec2(-5, 5);
     // d/dt (J(q(t)) qd) at fixed qd, along q(t) = q + t qd.
-    const Vec2 fd = (Arm::jacobian(Arm::trig(q + h * qd), k) * qd -
-                     Arm::jacobian(Arm::trig(q - h * qd), k) * qd) /
+    const Vec2 fd = (Arm::jacobian(Arm::workspace(q + h * qd), k) * qd -
+                     Arm::jacobian(Arm::workspace(q - h * qd), k) * qd) /
                     (2 * h);
-    EXPECT_LT((Arm::jacobian_dot_qdot(Arm::trig(q), qd, k) - fd).norm(), 1e-6 * (1 + fd.norm()));
+    EXPECT_LT((Arm::jacobian_dot_qdot(Arm::workspace(q), qd, k) - fd).norm(),
+              1e-6 * (1 + fd.norm()));
   }
 }
 
@@ -106,17 +108,19 @@ TEST(TwoLinkArm, CoriolisProductIsTheVelocityTermOfLagrangeEquations) {
   constexpr double h = 1e-6;
   for (int s = 0; s < kSamples; ++s) {
     const Vec2 q = rnd.vec2(-M_PI, M_PI), qd = rnd.vec2(-5, 5);
-    const Arm::JointMatrix Mdot =
-        (Arm::inertia(Arm::trig(q + h * qd), d) - Arm::inertia(Arm::trig(q - h * qd), d)) / (2 * h);
+    const Arm::JointMatrix Mdot = (Arm::inertia(Arm::workspace(q + h * qd), d) -
+                                   Arm::inertia(Arm::workspace(q - h * qd), d)) /
+                                  (2 * h);
     Vec2 grad;
     for (int j = 0; j < 2; ++j) {
       const Vec2 dq = h * Vec2::Unit(j);
-      grad(j) = (qd.dot(Arm::inertia(Arm::trig(q + dq), d) * qd) -
-                 qd.dot(Arm::inertia(Arm::trig(q - dq), d) * qd)) /
+      grad(j) = (qd.dot(Arm::inertia(Arm::workspace(q + dq), d) * qd) -
+                 qd.dot(Arm::inertia(Arm::workspace(q - dq), d) * qd)) /
                 (2 * h);
     }
     const Vec2 expected = Mdot * qd - 0.5 * grad;
-    EXPECT_LT((Arm::coriolis(Arm::trig(q), qd, d) - expected).norm(), 1e-6 * (1 + expected.norm()));
+    EXPECT_LT((Arm::coriolis(Arm::workspace(q), qd, d) - expected).norm(),
+              1e-6 * (1 + expected.norm()));
   }
 }
 
@@ -127,11 +131,11 @@ TEST(TwoLinkArm, InverseKinematicsInvertsForwardKinematicsOnBothBranches) {
     Vec2 q = rnd.vec2(-M_PI, M_PI);
     q(1) =
         std::copysign(rnd.uniform(0.05, M_PI - 0.05), q(1));  // away from the folded/stretched arm
-    const Vec2 x = Arm::position(Arm::trig(q), k);
+    const Vec2 x = Arm::position(Arm::workspace(q), k);
     const auto sol =
         Arm::inverse_kinematics(x, k, q(1) > 0 ? ictl::Elbow::positive : ictl::Elbow::negative);
     ASSERT_TRUE(sol.has_value());
-    EXPECT_LT((Arm::position(Arm::trig(*sol), k) - x).norm(), 1e-12);
+    EXPECT_LT((Arm::position(Arm::workspace(*sol), k) - x).norm(), 1e-12);
     // Same joint angles up to a full turn.
     EXPECT_NEAR(std::remainder((*sol)(0) - q(0), 2 * M_PI), 0.0, 1e-9);
     EXPECT_NEAR((*sol)(1), q(1), 1e-9);
@@ -163,7 +167,7 @@ TEST(TwoLinkArm, BodyDataReproduceTable1) {
 TEST(TwoLinkArm, InertiaIsPositiveDefiniteForTable1AndRejectedOtherwise) {
   Random rnd(8);
   for (int s = 0; s < 200; ++s) {
-    const auto t = Arm::trig(rnd.vec2(-M_PI, M_PI));
+    const auto t = Arm::workspace(rnd.vec2(-M_PI, M_PI));
     EXPECT_GT(Arm::inertia(t, Arm::table1_dynamics()).determinant(), 0);
   }
   Arm::DynParams bad = Arm::table1_dynamics();

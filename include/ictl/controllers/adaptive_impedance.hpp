@@ -4,12 +4,15 @@
 //   tau = M0^(q) J^^-1(q) [a - d/dt(J^) qd] + C^(q, qd) qd + g^(q) + J^T^(q) f_e + delta_M,
 //   a   = xdd_d - xdd_fe + M_d^-1 [grad U_P(xi~) + K_D zeta^],        delta_M = [M^(q) - M0^(q)]
 //   qdd, d/dt theta_d^ = Gamma_d Phi_d^T M_d (xi~ + zeta^),                                    (17)
-//   d/dt theta_k^ = Gamma_k [Phi_e^T M_d (xi~ + zeta^) - W_k^T Lambda_k (W_k theta_k^ - z)],  (18)
-//
+//   d/dt theta_k^ = Gamma_k [Phi_e^T M_d (xi~ + zeta^) - W_k^T Lambda_k (W_k theta_k^ + w_0 - z)],
+//                                                                                             (18)
 // with xi~ = x_d - x - x_fe (10), x_fe = [s^2 M_d + s B_d + K_d]^-1 f_e (11), zeta^ = xd_d - J^ qd
 // - xd_fe, z = [lambda/(lambda + s)] xd and W_k = [lambda/(lambda + s)] Y_k (5), Phi_d = J^ M0^-1
 // Y_d, Phi_e = J^ M0^-1 Y_e. Hats are the model evaluated at the current estimates; M0^ at
-// theta_d^(0).
+// theta_d^(0). w_0 = [lambda/(lambda + s)] v_0 filters the part v_0 of J qd that no uncertain
+// parameter enters (J qd = Y_k theta_k + v_0, as for a chain with some translations known; zero
+// for the papers' models, where (18) is the paper's): then z = W_k theta_k + w_0 and the prediction
+// error W_k theta_k^ + w_0 - z = W_k (theta_k^ - theta_k), as in the paper.
 //
 // qdd is the filtered estimate alpha = [s/(lambda_a s + 1)] qd of [AI] Section 5 by default, or the
 // measured acceleration (the idealised loop of the stability proof).
@@ -32,22 +35,24 @@
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
+#include "ictl/models/concept.hpp"
 
 namespace ictl {
 
 /// Controller state of the adaptive impedance law: estimates and every filter state, packed in one
 /// fixed-size vector so the simulator's integrator advances it together with the plant.
 template <typename Scalar, int N, int M, int R, int P>
-class AdaptiveImpedanceState : public Vector<Scalar, P + R + 3 * M + M * R + N> {
+class AdaptiveImpedanceState : public Vector<Scalar, P + R + 4 * M + M * R + N> {
  public:
   static constexpr int kThetaD = 0;            ///< theta_d^ (p)
   static constexpr int kThetaK = kThetaD + P;  ///< theta_k^ (r)
   static constexpr int kXfe = kThetaK + R;     ///< x_fe, output of F(s) (m)
   static constexpr int kXdFe = kXfe + M;       ///< d/dt x_fe (m)
-  static constexpr int kW = kXdFe + M;  ///< w = [lambda/(lambda + s)] x, so z = lambda (x - w)
-  static constexpr int kWk = kW + M;    ///< W_k, column-major (m x r)
+  static constexpr int kW = kXdFe + M;     ///< w = [lambda/(lambda + s)] x, so z = lambda (x - w)
+  static constexpr int kWk = kW + M;       ///< W_k, column-major (m x r)
+  static constexpr int kW0 = kWk + M * R;  ///< [lambda/(lambda + s)] v_0, the known velocity
   static constexpr int kVa =
-      kWk + M * R;  ///< v = [1/(lambda_a s + 1)] qd, so alpha = (qd - v)/lambda_a
+      kW0 + M;  ///< v = [1/(lambda_a s + 1)] qd, so alpha = (qd - v)/lambda_a
   static constexpr int kSize = kVa + N;
 
   using Base = Vector<Scalar, kSize>;
@@ -71,9 +76,12 @@ class AdaptiveImpedanceState : public Vector<Scalar, P + R + 3 * M + M * R + N> 
     if (i < kWk) {
       return one("w", i - kW);
     }
-    if (i < kVa) {
+    if (i < kW0) {
       const int k = i - kWk;  // column-major
       return "W_k(" + std::to_string(k % M + 1) + "," + std::to_string(k / M + 1) + ")";
+    }
+    if (i < kVa) {
+      return one("w_0", i - kW0);
     }
     return one("v_a", i - kVa);
   }
@@ -99,6 +107,8 @@ class AdaptiveImpedanceState : public Vector<Scalar, P + R + 3 * M + M * R + N> 
   auto w() const { return this->template segment<M>(kW); }
   Eigen::Map<WkMatrix> W_k() { return Eigen::Map<WkMatrix>(this->data() + kWk); }
   Eigen::Map<const WkMatrix> W_k() const { return Eigen::Map<const WkMatrix>(this->data() + kWk); }
+  auto w0() { return this->template segment<M>(kW0); }
+  auto w0() const { return this->template segment<M>(kW0); }
   auto v_a() { return this->template segment<N>(kVa); }
   auto v_a() const { return this->template segment<N>(kVa); }
 };
@@ -159,7 +169,8 @@ struct AdaptiveImpedanceOptions {
 };
 
 /// The adaptive impedance controller of [AI], for any model providing the parameterised kinematics,
-/// dynamics and regressors of Properties 1, 3 and 4 (see ictl::TwoLinkArm).
+/// dynamics and regressors of Properties 1, 3 and 4 (ictl::TwoLinkArm, ictl::ChainModel; the
+/// concept is in docs/bring_your_own_robot.md).
 template <class Model, class Potential = PdPotential<typename Model::Scalar, Model::kTaskDim>>
 class AdaptiveImpedanceController {
  public:
@@ -197,6 +208,8 @@ class AdaptiveImpedanceController {
     bool inertia_estimate_positive = true;
   };
 
+  /// \param model     the model the law's estimates parameterise (its kinematics, dynamics and
+  ///                  regressors at any theta_k, theta_d; the true values are not used)
   /// \param potential U_P of (19): PdPotential (34) or TanhPotential (Remark 1)
   /// \param gains     K_D, M_d, B_d, K_d, Gamma_d, Gamma_k, Lambda_k, lambda, lambda_a
   /// \param theta_d0  theta_d^(0); M0^ is the model's inertia at it and must be positive definite
@@ -206,11 +219,12 @@ class AdaptiveImpedanceController {
   /// \throws std::invalid_argument naming the violated condition: positive definite diagonal gains,
   ///         (12) b_di >= sqrt(4 k_di m_di), (20) min k_Di > max m_di, M0^ > 0, lambda, lambda_a >
   ///         0.
-  AdaptiveImpedanceController(const Potential& potential, const Gains& gains,
+  AdaptiveImpedanceController(const Model& model, const Potential& potential, const Gains& gains,
                               const DynParams& theta_d0, const KinParams& theta_k0,
                               AccelerationSource acceleration = AccelerationSource::filtered,
                               const Options& options = Options())
-      : potential_(potential),
+      : model_(model),
+        potential_(potential),
         gains_(gains),
         theta_d0_(theta_d0),
         theta_k0_(theta_k0),
@@ -220,6 +234,7 @@ class AdaptiveImpedanceController {
     inv_M_d_ = gains_.M_d.cwiseInverse();
   }
 
+  const Model& model() const { return model_; }
   const Gains& gains() const { return gains_; }
   const Potential& potential() const { return potential_; }
   const DynParams& initial_dynamic_estimate() const { return theta_d0_; }
@@ -255,7 +270,7 @@ class AdaptiveImpedanceController {
       return safe_command(m, s, state_finite, q_valid);
     }
     Output out;
-    const typename Model::Trig trig = Model::trig(m.q);
+    const typename Model::Workspace ws = model_.workspace(m.q);
     const KinParams thk =
         s.theta_k_hat().cwiseMax(options_.theta_k_min).cwiseMin(options_.theta_k_max);
     const DynParams thd =
@@ -267,8 +282,8 @@ class AdaptiveImpedanceController {
     const TaskVector xdd_fe = inv_M_d_.cwiseProduct(m.fe - gains_.B_d.cwiseProduct(xd_fe) -
                                                     gains_.K_d.cwiseProduct(x_fe));
 
-    const JacobianType Jh = Model::jacobian(trig, thk);
-    const JointMatrix M0 = Model::inertia(trig, theta_d0_);
+    const JacobianType Jh = model_.jacobian(ws, thk);
+    const JointMatrix M0 = model_.inertia(ws, theta_d0_);
     const JointMatrix M0_inv = M0.inverse();
 
     out.xi = ref.x - m.x - x_fe;            // (10)
@@ -282,8 +297,8 @@ class AdaptiveImpedanceController {
 
     // Adaptation laws (17)-(18), projected onto the box of the estimates.
     const Matrix<Scalar, M, N> JM0_inv = Jh * M0_inv;
-    const Matrix<Scalar, M, P> Phi_d = JM0_inv * Model::dynamic_regressor(trig, m.qd, out.qdd_used);
-    const Matrix<Scalar, M, R> Phi_e = JM0_inv * Model::contact_regressor(trig, m.fe);
+    const Matrix<Scalar, M, P> Phi_d = JM0_inv * model_.dynamic_regressor(ws, m.qd, out.qdd_used);
+    const Matrix<Scalar, M, R> Phi_e = JM0_inv * model_.contact_regressor(ws, m.fe);
     const TaskVector weighted = gains_.M_d.cwiseProduct(out.xi + out.zeta);
     const typename State::WkMatrix Wk = s.W_k();
     const TaskVector z = gains_.lambda * (m.x - s.w());  // (5) from measured position
@@ -295,19 +310,19 @@ class AdaptiveImpedanceController {
         project(KinParams(s.theta_k_hat()),
                 KinParams(gains_.Gamma_k.cwiseProduct(
                     Phi_e.transpose() * weighted -
-                    Wk.transpose() * gains_.Lambda_k.cwiseProduct(Wk * thk - z))),
+                    Wk.transpose() * gains_.Lambda_k.cwiseProduct(Wk * thk + s.w0() - z))),
                 options_.theta_k_min, options_.theta_k_max);
 
     // d/dt(J^) qd, total derivative (see the header comment).
-    const Matrix<Scalar, M, R> Yk = Model::kinematic_regressor(trig, m.qd);
-    const TaskVector Jhdot_qd = Model::jacobian_dot_qdot(trig, m.qd, thk) + Yk * thk_dot;
+    const Matrix<Scalar, M, R> Yk = model_.kinematic_regressor(ws, m.qd);
+    const TaskVector Jhdot_qd = model_.jacobian_dot_qdot(ws, m.qd, thk) + Yk * thk_dot;
 
     // (16) with delta_M of (25); J^-1 damped near a singularity.
-    const JointMatrix Mh = Model::inertia(trig, thd);
+    const JointMatrix Mh = model_.inertia(ws, thd);
     out.inertia_estimate_positive = positive_definite(Mh);
     const bool drop_delta_M = options_.drop_indefinite_inertia & !out.inertia_estimate_positive;
     out.u = M0 * inverse_times(Jh, TaskVector(a - Jhdot_qd), out.status) +
-            Model::coriolis(trig, m.qd, thd) + Model::gravity(trig, thd) + Jh.transpose() * m.fe;
+            model_.coriolis(ws, m.qd, thd) + model_.gravity(ws, thd) + Jh.transpose() * m.fe;
     if (!drop_delta_M) {
       out.u += (Mh - M0) * out.qdd_used;
     }
@@ -319,12 +334,13 @@ class AdaptiveImpedanceController {
     d.xd_fe() = xdd_fe;
     d.w() = z;  // d/dt w = lambda (x - w)
     d.W_k() = gains_.lambda * (Yk - Wk);
+    d.w0() = gains_.lambda * (detail::known_velocity(model_, ws, m.qd) - s.w0());
     d.v_a() = out.qdd_used;  // d/dt v = (qd - v)/lambda_a = alpha
     if (measured) {
       d.v_a().setZero();
     }
     if (!(detail::all_finite(out.u) & detail::all_finite(d))) {
-      return hold(ControlStatus::non_finite, trig, thd);
+      return hold(ControlStatus::non_finite, ws, thd);
     }
     out.u = out.u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
     return out;
@@ -384,11 +400,12 @@ class AdaptiveImpedanceController {
     }
     const DynParams thd =
         s.theta_d_hat().cwiseMax(options_.theta_d_min).cwiseMin(options_.theta_d_max);
-    return hold(ControlStatus::invalid_measurement, Model::trig(m.q), thd);
+    return hold(ControlStatus::invalid_measurement, model_.workspace(m.q), thd);
   }
-  Output hold(ControlStatus status, const typename Model::Trig& trig, const DynParams& thd) const {
+  Output hold(ControlStatus status, const typename Model::Workspace& ws,
+              const DynParams& thd) const {
     Output out;
-    out.u = Model::gravity(trig, thd);
+    out.u = model_.gravity(ws, thd);
     if (!detail::all_finite(out.u)) {
       out.u.setZero();
     }
@@ -482,7 +499,7 @@ class AdaptiveImpedanceController {
       detail::fail(where, ": condition (20) min_i k_Di > max_i m_di fails: min k_D = ", kd_min,
                    " <= max m_d = ", md_max);
     }
-    Model::validate(theta_k0_, theta_d0_, where, "theta_k^(0)", "theta_d^(0)");
+    model_.validate(theta_k0_, theta_d0_, where, "theta_k^(0)", "theta_d^(0)");
     const Options& o = options_;
     for (int i = 0; i < N; ++i) {
       if (std::isnan(o.torque_limit(i)) || !(o.torque_limit(i) > 0)) {
@@ -517,6 +534,7 @@ class AdaptiveImpedanceController {
     }
   }
 
+  Model model_;
   Potential potential_;
   Gains gains_;
   DynParams theta_d0_;

@@ -127,7 +127,7 @@ class SaturatingStiffnessController {
     const auto& f = model_.friction();
     const JointVector F = f.coulomb_positive().cwiseMax(f.coulomb_negative());
     StaticAccuracy<Scalar, M> a;
-    a.force = friction_residual_bound<Scalar, N, M>(model_.jacobian(Model::trig(q)), F);
+    a.force = friction_residual_bound<Scalar, N, M>(model_.jacobian(model_.workspace(q)), F);
     for (int j = 0; j < M; ++j) {
       a.position(j) = a.force(j) < s_P_[j].bound() ? s_P_[j].inverse(a.force(j)) / gains_.K_P(j)
                                                    : std::numeric_limits<Scalar>::infinity();
@@ -148,8 +148,8 @@ class SaturatingStiffnessController {
       return safe_command(m, q_valid);
     }
     Output out;
-    const typename Model::Trig trig = Model::trig(m.q);
-    const Matrix<Scalar, M, N> J = model_.jacobian(trig);
+    const typename Model::Workspace ws = model_.workspace(m.q);
+    const Matrix<Scalar, M, N> J = model_.jacobian(ws);
     const TaskVector xd = J * m.qd;
     out.xbar = m.x - ref.x;
     const TaskVector kx = gains_.K_P.cwiseProduct(out.xbar);
@@ -162,7 +162,7 @@ class SaturatingStiffnessController {
         out.u_x(j) = -s_P_[j](kx(j) + gains_.K_D(j) * xd(j));
       }
     }
-    out.u = clip(J.transpose() * out.u_x + model_.gravity(trig));  // (7) with J^T g_x = g
+    out.u = clip(J.transpose() * out.u_x + model_.gravity(ws));  // (7) with J^T g_x = g
     if (!detail::all_finite(out.u)) {
       out.u.setZero();
       out.status = ControlStatus::non_finite;
@@ -214,7 +214,7 @@ class SaturatingStiffnessController {
                   const Environment& env) const {
     const TaskVector xbar_star = equilibrium(env, ref.x);
     const Scalar V0 = proportional_potential(xbar_star) + env.potential(ref.x + xbar_star);
-    const Matrix<Scalar, N, N> Mq = model_.inertia(Model::trig(m.q));
+    const Matrix<Scalar, N, N> Mq = model_.inertia(model_.workspace(m.q));
     return Scalar(0.5) * m.qd.dot(Mq * m.qd) + proportional_potential(out.xbar) +
            env.potential(m.x) - V0;
   }
@@ -245,7 +245,7 @@ class SaturatingStiffnessController {
     Output out;
     out.status = ControlStatus::invalid_measurement;
     if (q_valid) {
-      out.u = clip(model_.gravity(Model::trig(m.q)));
+      out.u = clip(model_.gravity(model_.workspace(m.q)));
     }
     return out;
   }

@@ -21,8 +21,8 @@
 #include <sstream>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
@@ -138,9 +138,11 @@ Vector<Scalar, M> friction_residual_bound(const Matrix<Scalar, M, N>& J,
                                           const Vector<Scalar, N>& F) {
   static_assert(N >= M, "a task of more coordinates than joints");
   using TaskVector = Vector<Scalar, M>;
-  const Eigen::JacobiSVD<Matrix<Scalar, M, N>> svd(J);
-  const auto& sv = svd.singularValues();
-  if (!(sv(M - 1) > Scalar(1e-12) * sv(0))) {
+  // Rank m: the smallest eigenvalue of J J^T (sigma_min^2) not negligible against the largest.
+  const Vector<Scalar, M> ev =
+      Eigen::SelfAdjointEigenSolver<Matrix<Scalar, M, M>>(J * J.transpose(), Eigen::EigenvaluesOnly)
+          .eigenvalues();
+  if (!(ev(0) > Scalar(1e-24) * ev(M - 1))) {
     return TaskVector::Constant(std::numeric_limits<Scalar>::infinity());
   }
   const Matrix<Scalar, N, M> A = J.transpose();  // row i: the face normal of joint i

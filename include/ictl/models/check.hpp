@@ -3,9 +3,11 @@
 // needs (docs/bring_your_own_robot.md); each identity is checked when the model has what it takes
 // and reported as not applicable otherwise:
 //
-//   Property 1 of [AI]   Y_k(q, qd) theta_k = J(q) qd           (kinematic_regressor)
+//   Property 1 of [AI]   Y_k(q, qd) theta_k + v_0 = J(q) qd     (kinematic_regressor; v_0 the
+//                        known part, known_velocity, zero where the model has none)
 //   Property 3 of [AI]   Y_d(q, qd, qdd) theta_d = M qdd + C qd + g  (dynamic_regressor)
-//   Property 4 of [AI]   Y_e(q, f_e) theta_k = J^T(q) f_e       (contact_regressor)
+//   Property 4 of [AI]   Y_e(q, f_e) theta_k + e_0 = J^T(q) f_e (contact_regressor; e_0 likewise,
+//                        known_contact_torque)
 //     the three also at a random parameter vector, where the model evaluates J, M, C qd, g at one
 //   J = dK/dq and (dJ/dq qd) qd = d/dt (J qd) at fixed qd   (central differences)
 //   g = dU/dq                                                (where the model gives U,
@@ -32,6 +34,7 @@
 #include <Eigen/Cholesky>
 
 #include "ictl/core/types.hpp"
+#include "ictl/models/concept.hpp"
 
 namespace ictl {
 
@@ -108,48 +111,51 @@ namespace detail {
 template <class M, class = void>
 struct has_kin_regressor : std::false_type {};
 template <class M>
-struct has_kin_regressor<
-    M, std::void_t<decltype(std::declval<const M&>().kinematic_regressor(
-                       std::declval<typename M::Trig>(), std::declval<typename M::JointVector>())),
-                   decltype(std::declval<const M&>().kinematic_parameters())>> : std::true_type {};
+struct has_kin_regressor<M, std::void_t<decltype(std::declval<const M&>().kinematic_regressor(
+                                            std::declval<typename M::Workspace>(),
+                                            std::declval<typename M::JointVector>())),
+                                        decltype(std::declval<const M&>().kinematic_parameters())>>
+    : std::true_type {};
 
 template <class M, class = void>
 struct has_dyn_regressor : std::false_type {};
 template <class M>
-struct has_dyn_regressor<
-    M, std::void_t<decltype(std::declval<const M&>().dynamic_regressor(
-                       std::declval<typename M::Trig>(), std::declval<typename M::JointVector>(),
-                       std::declval<typename M::JointVector>())),
-                   decltype(std::declval<const M&>().dynamic_parameters())>> : std::true_type {};
+struct has_dyn_regressor<M, std::void_t<decltype(std::declval<const M&>().dynamic_regressor(
+                                            std::declval<typename M::Workspace>(),
+                                            std::declval<typename M::JointVector>(),
+                                            std::declval<typename M::JointVector>())),
+                                        decltype(std::declval<const M&>().dynamic_parameters())>>
+    : std::true_type {};
 
 template <class M, class = void>
 struct has_contact_regressor : std::false_type {};
 template <class M>
 struct has_contact_regressor<
-    M, std::void_t<decltype(std::declval<const M&>().contact_regressor(
-                       std::declval<typename M::Trig>(), std::declval<typename M::TaskVector>())),
-                   decltype(std::declval<const M&>().kinematic_parameters())>> : std::true_type {};
+    M,
+    std::void_t<decltype(std::declval<const M&>().contact_regressor(
+                    std::declval<typename M::Workspace>(), std::declval<typename M::TaskVector>())),
+                decltype(std::declval<const M&>().kinematic_parameters())>> : std::true_type {};
 
 template <class M, class = void>
 struct has_jacobian_dot : std::false_type {};
 template <class M>
 struct has_jacobian_dot<
     M, std::void_t<decltype(std::declval<const M&>().jacobian_dot_qdot(
-           std::declval<typename M::Trig>(), std::declval<typename M::JointVector>()))>>
+           std::declval<typename M::Workspace>(), std::declval<typename M::JointVector>()))>>
     : std::true_type {};
 
 template <class M, class = void>
 struct has_potential_energy : std::false_type {};
 template <class M>
 struct has_potential_energy<M, std::void_t<decltype(std::declval<const M&>().potential_energy(
-                                   std::declval<typename M::Trig>()))>> : std::true_type {};
+                                   std::declval<typename M::Workspace>()))>> : std::true_type {};
 
 template <class M, class = void>
 struct has_coriolis_matrix : std::false_type {};
 template <class M>
 struct has_coriolis_matrix<
     M, std::void_t<decltype(std::declval<const M&>().coriolis_matrix(
-           std::declval<typename M::Trig>(), std::declval<typename M::JointVector>()))>>
+           std::declval<typename M::Workspace>(), std::declval<typename M::JointVector>()))>>
     : std::true_type {};
 
 template <class M, class = void>
@@ -165,19 +171,20 @@ struct has_kin_parameterised : std::false_type {};
 template <class M>
 struct has_kin_parameterised<
     M, std::void_t<decltype(std::declval<const M&>().jacobian(
-           std::declval<typename M::Trig>(), std::declval<typename M::KinParams>()))>>
+           std::declval<typename M::Workspace>(), std::declval<typename M::KinParams>()))>>
     : std::true_type {};
 template <class M, class = void>
 struct has_dyn_parameterised : std::false_type {};
 template <class M>
 struct has_dyn_parameterised<
-    M, std::void_t<decltype(std::declval<const M&>().inertia(
-                       std::declval<typename M::Trig>(), std::declval<typename M::DynParams>())),
-                   decltype(std::declval<const M&>().coriolis(
-                       std::declval<typename M::Trig>(), std::declval<typename M::JointVector>(),
-                       std::declval<typename M::DynParams>())),
-                   decltype(std::declval<const M&>().gravity(
-                       std::declval<typename M::Trig>(), std::declval<typename M::DynParams>()))>>
+    M,
+    std::void_t<decltype(std::declval<const M&>().inertia(std::declval<typename M::Workspace>(),
+                                                          std::declval<typename M::DynParams>())),
+                decltype(std::declval<const M&>().coriolis(std::declval<typename M::Workspace>(),
+                                                           std::declval<typename M::JointVector>(),
+                                                           std::declval<typename M::DynParams>())),
+                decltype(std::declval<const M&>().gravity(std::declval<typename M::Workspace>(),
+                                                          std::declval<typename M::DynParams>()))>>
     : std::true_type {};
 
 /// splitmix64: a small generator whose stream is the same on every platform.
@@ -290,12 +297,15 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
   // --- The adaptive law's regressors, at the model's parameters and at random ones. ------------
   if constexpr (detail::has_kin_regressor<Model>::value) {
     check("kinematic regressor: Y_k theta_k = J qd", s.exact, [&](const Sample& x) {
-      const auto t = model.trig(x.q);
+      const auto t = model.workspace(x.q);
       const auto Y = model.kinematic_regressor(t, x.qd);
-      double e = detail::scaled_error(Y * model.kinematic_parameters(), model.jacobian(t) * x.qd);
+      const TaskVector v0 = detail::known_velocity(model, t, x.qd);
+      double e = detail::scaled_error(TaskVector(Y * model.kinematic_parameters() + v0),
+                                      model.jacobian(t) * x.qd);
       if constexpr (detail::has_kin_parameterised<Model>::value) {
         const auto th = perturbed(model.kinematic_parameters());
-        e = std::max(e, detail::scaled_error(Y * th, model.jacobian(t, th) * x.qd));
+        e = std::max(e,
+                     detail::scaled_error(TaskVector(Y * th + v0), model.jacobian(t, th) * x.qd));
       }
       return Result{e, state(x)};
     });
@@ -304,7 +314,7 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
   }
   if constexpr (detail::has_dyn_regressor<Model>::value) {
     check("dynamic regressor: Y_d theta_d = M qdd + C qd + g", s.exact, [&](const Sample& x) {
-      const auto t = model.trig(x.q);
+      const auto t = model.workspace(x.q);
       const auto Y = model.dynamic_regressor(t, x.qd, x.qdd);
       const JointVector tau = model.inertia(t) * x.qdd + model.coriolis(t, x.qd) + model.gravity(t);
       double e = detail::scaled_error(Y * model.dynamic_parameters(), tau);
@@ -321,13 +331,15 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
   }
   if constexpr (detail::has_contact_regressor<Model>::value) {
     check("contact regressor: Y_e theta_k = J^T f_e", s.exact, [&](const Sample& x) {
-      const auto t = model.trig(x.q);
+      const auto t = model.workspace(x.q);
       const auto Y = model.contact_regressor(t, x.fe);
-      double e = detail::scaled_error(Y * model.kinematic_parameters(),
+      const JointVector e0 = detail::known_contact_torque(model, t, x.fe);
+      double e = detail::scaled_error(JointVector(Y * model.kinematic_parameters() + e0),
                                       model.jacobian(t).transpose() * x.fe);
       if constexpr (detail::has_kin_parameterised<Model>::value) {
         const auto th = perturbed(model.kinematic_parameters());
-        e = std::max(e, detail::scaled_error(Y * th, model.jacobian(t, th).transpose() * x.fe));
+        e = std::max(e, detail::scaled_error(JointVector(Y * th + e0),
+                                             model.jacobian(t, th).transpose() * x.fe));
       }
       return Result{e, state(x, false, true)};
     });
@@ -338,21 +350,22 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
   // --- Kinematics against finite differences. ---------------------------------------------------
   const double h = s.step;
   check("J = dK/dq (central differences)", s.numeric, [&](const Sample& x) {
-    const auto J = model.jacobian(model.trig(x.q));
+    const auto J = model.jacobian(model.workspace(x.q));
     Matrix<double, Mt, N> Jn;
     for (int i = 0; i < N; ++i) {
       const JointVector dq = JointVector::Unit(i) * h;
       Jn.col(i) =
-          (model.position(model.trig(x.q + dq)) - model.position(model.trig(x.q - dq))) / (2 * h);
+          (model.position(model.workspace(x.q + dq)) - model.position(model.workspace(x.q - dq))) /
+          (2 * h);
     }
     return Result{detail::scaled_error(J, Jn), state(x)};
   });
   if constexpr (detail::has_jacobian_dot<Model>::value) {
     check("(dJ/dq qd) qd = d/dt(J qd) at fixed qd (central differences)", s.numeric,
           [&](const Sample& x) {
-            const TaskVector a = model.jacobian_dot_qdot(model.trig(x.q), x.qd);
-            const TaskVector n = (model.jacobian(model.trig(x.q + h * x.qd)) * x.qd -
-                                  model.jacobian(model.trig(x.q - h * x.qd)) * x.qd) /
+            const TaskVector a = model.jacobian_dot_qdot(model.workspace(x.q), x.qd);
+            const TaskVector n = (model.jacobian(model.workspace(x.q + h * x.qd)) * x.qd -
+                                  model.jacobian(model.workspace(x.q - h * x.qd)) * x.qd) /
                                  (2 * h);
             return Result{detail::scaled_error(a, n), state(x)};
           });
@@ -366,17 +379,17 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
       JointVector gn;
       for (int i = 0; i < N; ++i) {
         const JointVector dq = JointVector::Unit(i) * h;
-        gn(i) = (model.potential_energy(model.trig(x.q + dq)) -
-                 model.potential_energy(model.trig(x.q - dq))) /
+        gn(i) = (model.potential_energy(model.workspace(x.q + dq)) -
+                 model.potential_energy(model.workspace(x.q - dq))) /
                 (2 * h);
       }
-      return Result{detail::scaled_error(model.gravity(model.trig(x.q)), gn), state(x)};
+      return Result{detail::scaled_error(model.gravity(model.workspace(x.q)), gn), state(x)};
     });
   } else {
     not_applicable("g = dU/dq (central differences)");
   }
   check("M symmetric positive definite", s.exact, [&](const Sample& x) {
-    const JointMatrix M = model.inertia(model.trig(x.q));
+    const JointMatrix M = model.inertia(model.workspace(x.q));
     const Eigen::LLT<JointMatrix> llt(M);
     const double asym = detail::scaled_error(M, JointMatrix(M.transpose()));
     return Result{llt.info() == Eigen::Success ? asym : INFINITY, state(x)};
@@ -386,7 +399,8 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
     std::array<JointMatrix, N> D;
     for (int k = 0; k < N; ++k) {
       const JointVector dq = JointVector::Unit(k) * h;
-      D[k] = (model.inertia(model.trig(q + dq)) - model.inertia(model.trig(q - dq))) / (2 * h);
+      D[k] = (model.inertia(model.workspace(q + dq)) - model.inertia(model.workspace(q - dq))) /
+             (2 * h);
     }
     return D;
   };
@@ -401,12 +415,13 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
               }
             }
           }
-          return Result{detail::scaled_error(model.coriolis(model.trig(x.q), x.qd), c), state(x)};
+          return Result{detail::scaled_error(model.coriolis(model.workspace(x.q), x.qd), c),
+                        state(x)};
         });
   if constexpr (detail::has_coriolis_matrix<Model>::value) {
     check("C(q, qd) qd = coriolis(q, qd) and Mdot - 2C skew-symmetric", s.numeric,
           [&](const Sample& x) {
-            const auto t = model.trig(x.q);
+            const auto t = model.workspace(x.q);
             const JointMatrix C = model.coriolis_matrix(t, x.qd);
             const auto D = inertia_partials(x.q);
             JointMatrix Mdot = JointMatrix::Zero();
@@ -428,7 +443,7 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
     const JointVector BJ = model.jacobian_bound();
     check("|g_i| <= B_gi and ||J_i^T|| <= B_Ji ([SS] Properties 1-2)", s.exact,
           [&](const Sample& x) {
-            const auto t = model.trig(x.q);
+            const auto t = model.workspace(x.q);
             const JointVector g = model.gravity(t);
             const auto J = model.jacobian(t);
             double excess = 0;  // the largest excess, relative to the bound

@@ -24,15 +24,15 @@ std::optional<typename Model::JointVector> inverse_kinematics(
   typename Model::JointVector q = seed;
   Scalar mu2 = Scalar(1e-6);
   for (int k = 0; k < iterations; ++k) {
-    const auto trig = model.trig(q);
-    const typename Model::TaskVector e = x - model.position(trig);
+    const auto ws = model.workspace(q);
+    const typename Model::TaskVector e = x - model.position(ws);
     if (e.norm() <= tolerance) {
       return q;
     }
-    const auto J = model.jacobian(trig);
+    const auto J = model.jacobian(ws);
     const Matrix<Scalar, M, M> A = J * J.transpose() + mu2 * Matrix<Scalar, M, M>::Identity();
     const typename Model::JointVector next = q + J.transpose() * A.ldlt().solve(e);
-    if ((x - model.position(model.trig(next))).norm() < e.norm()) {
+    if ((x - model.position(model.workspace(next))).norm() < e.norm()) {
       q = next;
       mu2 = std::max(mu2 / Scalar(10), Scalar(1e-12));
     } else {

@@ -51,7 +51,7 @@ class Rotradi {
   };
 
   /// Sines and cosines of one configuration (q23 = q2 + q3).
-  struct Trig {
+  struct Workspace {
     Scalar s1, c1, s2, c2, s3, c3, s23, c23;
   };
 
@@ -75,18 +75,18 @@ class Rotradi {
   const Parameters& parameters() const { return p_; }
   const Friction& friction() const { return friction_; }
 
-  static Trig trig(const JointVector& q) {
+  static Workspace workspace(const JointVector& q) {
     const auto p = detail::angle_pair(q(1), q(2));
-    return Trig{std::sin(q(0)), std::cos(q(0)), p.sa, p.ca, p.sb, p.cb, p.sab, p.cab};
+    return Workspace{std::sin(q(0)), std::cos(q(0)), p.sa, p.ca, p.sb, p.cb, p.sab, p.cab};
   }
 
-  TaskVector position(const Trig& t) const {
+  TaskVector position(const Workspace& t) const {
     const Scalar r = p_.l2 * t.s2 + p_.l3 * t.s23;
     return TaskVector(p_.d * t.c1 - r * t.s1, p_.d * t.s1 + r * t.c1,
                       -(p_.l2 * t.c2 + p_.l3 * t.c23));
   }
 
-  Jacobian jacobian(const Trig& t) const {
+  Jacobian jacobian(const Workspace& t) const {
     const Scalar r = p_.l2 * t.s2 + p_.l3 * t.s23;    // reach, also dz/dq2
     const Scalar rq2 = p_.l2 * t.c2 + p_.l3 * t.c23;  // dr/dq2
     const Scalar rq3 = p_.l3 * t.c23;                 // dr/dq3
@@ -97,7 +97,7 @@ class Rotradi {
     return J;
   }
 
-  JointMatrix inertia(const Trig& t) const {
+  JointMatrix inertia(const Workspace& t) const {
     const Parameters& p = p_;
     const Scalar b3 = p.l2 * t.s2 + p.lc3 * t.s23;  // reach of the forearm's COM
     JointMatrix M;
@@ -118,7 +118,7 @@ class Rotradi {
 
   /// C(q, qd) in the Christoffel form: C_ij = 1/2 sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i)
   /// qd_k.
-  JointMatrix coriolis_matrix(const Trig& t, const JointVector& qd) const {
+  JointMatrix coriolis_matrix(const Workspace& t, const JointVector& qd) const {
     JointMatrix D[3];
     inertia_partials(t).expand(D);
     const JointMatrix Mdot = D[1] * qd(1) + D[2] * qd(2);
@@ -136,7 +136,7 @@ class Rotradi {
   }
 
   /// C(q, qd) qd = Mdot qd - 1/2 [qd^T dM/dq_i qd]_i, written out over the non-zero partials.
-  JointVector coriolis(const Trig& t, const JointVector& qd) const {
+  JointVector coriolis(const Workspace& t, const JointVector& qd) const {
     const Partials d = inertia_partials(t);
     const Scalar w1 = qd(0), w2 = qd(1), w3 = qd(2);
     const Scalar m00 = d.q2_00 * w2 + d.q3_00 * w3;  // Mdot entries
@@ -152,7 +152,7 @@ class Rotradi {
                        m02 * w1 + m12 * w2 - Scalar(0.5) * quad3);
   }
 
-  JointVector gravity(const Trig& t) const {
+  JointVector gravity(const Workspace& t) const {
     const Parameters& p = p_;
     const Scalar g3 = p.gravity * p.m3 * p.lc3 * t.s23;
     return JointVector(0, p.gravity * (p.m2 * p.lc2 + p.m3 * p.l2) * t.s2 + g3, g3);
@@ -160,7 +160,7 @@ class Rotradi {
 
   /// Potential energy U with g = dU/dq: g (m2 z_c2 + m3 z_c3) with the COM heights
   /// z_c2 = -lc2 cos q2, z_c3 = -(l2 cos q2 + lc3 cos q23).
-  Scalar potential_energy(const Trig& t) const {
+  Scalar potential_energy(const Workspace& t) const {
     const Parameters& p = p_;
     return -p.gravity * ((p.m2 * p.lc2 + p.m3 * p.l2) * t.c2 + p.m3 * p.lc3 * t.c23);
   }
@@ -192,7 +192,7 @@ class Rotradi {
     }
   };
 
-  Partials inertia_partials(const Trig& t) const {
+  Partials inertia_partials(const Workspace& t) const {
     const Parameters& p = p_;
     const Scalar b3 = p.l2 * t.s2 + p.lc3 * t.s23;  // reach of the forearm's COM
     const Scalar sc2 = t.s2 * t.c2;

@@ -30,8 +30,8 @@ class Scara {
   using Parameters = Vector<Scalar, 10>;
   using Friction = JointFriction<Scalar, 3>;
 
-  /// Terms of one configuration shared by every function: trig of q1, q2 and the stroke q3.
-  struct Trig {
+  /// Terms of one configuration shared by every function: ws of q1, q2 and the stroke q3.
+  struct Workspace {
     Scalar s1, c1, s2, c2, s12, c12, q3;
   };
 
@@ -79,22 +79,22 @@ class Scara {
   Scalar link_length() const { return l_; }
   Scalar gravity_acceleration() const { return gravity_; }
 
-  static Trig trig(const JointVector& q) {
+  static Workspace workspace(const JointVector& q) {
     const auto p = detail::angle_pair(q(0), q(1));
-    return Trig{p.sa, p.ca, p.sb, p.cb, p.sab, p.cab, q(2)};
+    return Workspace{p.sa, p.ca, p.sb, p.cb, p.sab, p.cab, q(2)};
   }
 
-  TaskVector position(const Trig& t) const {
+  TaskVector position(const Workspace& t) const {
     return TaskVector(l_ * (t.c1 + t.c12), l_ * (t.s1 + t.s12), z0_ - t.q3);
   }
 
-  Jacobian jacobian(const Trig& t) const {
+  Jacobian jacobian(const Workspace& t) const {
     Jacobian J;
     J << -l_ * (t.s1 + t.s12), -l_ * t.s12, 0, l_ * (t.c1 + t.c12), l_ * t.c12, 0, 0, 0, -1;
     return J;
   }
 
-  JointMatrix inertia(const Trig& t) const {
+  JointMatrix inertia(const Workspace& t) const {
     const Scalar m12 = theta_(2) + theta_(1) * t.c2;
     JointMatrix M;
     M << theta_(0) + 2 * theta_(1) * t.c2, m12, 0, m12, theta_(2), 0, 0, 0, theta_(3);
@@ -102,20 +102,22 @@ class Scara {
   }
 
   /// C(q, qd) of [SS] Section 5.1 (the Christoffel form: Mdot - 2C is skew-symmetric).
-  JointMatrix coriolis_matrix(const Trig& t, const JointVector& qd) const {
+  JointMatrix coriolis_matrix(const Workspace& t, const JointVector& qd) const {
     const Scalar h = theta_(1) * t.s2;
     JointMatrix C;
     C << -h * qd(1), -h * (qd(0) + qd(1)), 0, h * qd(0), 0, 0, 0, 0, 0;
     return C;
   }
-  JointVector coriolis(const Trig& t, const JointVector& qd) const {
+  JointVector coriolis(const Workspace& t, const JointVector& qd) const {
     const Scalar h = theta_(1) * t.s2;
     return JointVector(-h * (2 * qd(0) + qd(1)) * qd(1), h * qd(0) * qd(0), 0);
   }
 
-  JointVector gravity(const Trig& /*t*/) const { return JointVector(0, 0, -gravity_ * theta_(3)); }
+  JointVector gravity(const Workspace& /*t*/) const {
+    return JointVector(0, 0, -gravity_ * theta_(3));
+  }
   /// Potential energy U with g = dU/dq: the quill's -g theta_4 q3 (z = z0 - q3).
-  Scalar potential_energy(const Trig& t) const { return -gravity_ * theta_(3) * t.q3; }
+  Scalar potential_energy(const Workspace& t) const { return -gravity_ * theta_(3) * t.q3; }
 
   /// Property 1 and 2 bounds stated in [SS] Section 5.1: |g_i| <= B_gi, ||J_i^T|| <= B_Ji.
   JointVector gravity_bound() const { return JointVector(0, 0, gravity_ * theta_(3)); }

@@ -42,7 +42,7 @@ class TwoLinkArm {
   using Friction = JointFriction<Scalar, kDof>;
 
   /// Sines and cosines of one configuration, computed once per evaluation and shared by every term.
-  struct Trig {
+  struct Workspace {
     Scalar s1, c1, s2, c2, s12, c12;
   };
 
@@ -118,27 +118,28 @@ class TwoLinkArm {
   const DynParams& dynamic_parameters() const { return theta_d_; }
   const Friction& friction() const { return friction_; }
 
-  static Trig trig(const JointVector& q) {
+  static Workspace workspace(const JointVector& q) {
     const auto p = detail::angle_pair(q(0), q(1));
-    return Trig{p.sa, p.ca, p.sb, p.cb, p.sab, p.cab};
+    return Workspace{p.sa, p.ca, p.sb, p.cb, p.sab, p.cab};
   }
 
   // --- Kinematics, at any kinematic parameters -------------------------------------------------
 
   /// Forward kinematics (1).
-  static TaskVector position(const Trig& t, const KinParams& k) {
+  static TaskVector position(const Workspace& t, const KinParams& k) {
     return TaskVector(k(0) * t.s1 + k(1) * t.s12, -k(0) * t.c1 - k(1) * t.c12);
   }
 
   /// Analytic Jacobian J = dK/dq of [AI] Section 5.
-  static Jacobian jacobian(const Trig& t, const KinParams& k) {
+  static Jacobian jacobian(const Workspace& t, const KinParams& k) {
     Jacobian J;
     J << k(0) * t.c1 + k(1) * t.c12, k(1) * t.c12, k(0) * t.s1 + k(1) * t.s12, k(1) * t.s12;
     return J;
   }
 
   /// (dJ/dq qd) qd at fixed parameters: the velocity-product part of (3).
-  static TaskVector jacobian_dot_qdot(const Trig& t, const JointVector& qd, const KinParams& k) {
+  static TaskVector jacobian_dot_qdot(const Workspace& t, const JointVector& qd,
+                                      const KinParams& k) {
     const Scalar w1 = qd(0) * qd(0);
     const Scalar w12 = (qd(0) + qd(1)) * (qd(0) + qd(1));
     return TaskVector(-k(0) * t.s1 * w1 - k(1) * t.s12 * w12,
@@ -146,7 +147,7 @@ class TwoLinkArm {
   }
 
   /// Kinematic regressor of Property 1: Y_k(q, qd) theta_k = J(q) qd.
-  static KinRegressor kinematic_regressor(const Trig& t, const JointVector& qd) {
+  static KinRegressor kinematic_regressor(const Workspace& t, const JointVector& qd) {
     const Scalar w12 = qd(0) + qd(1);
     KinRegressor Y;
     Y << qd(0) * t.c1, w12 * t.c12, qd(0) * t.s1, w12 * t.s12;
@@ -154,7 +155,7 @@ class TwoLinkArm {
   }
 
   /// Contact regressor of Property 4: Y_e(q, fe) theta_k = J^T(q) fe.
-  static ContactRegressor contact_regressor(const Trig& t, const TaskVector& fe) {
+  static ContactRegressor contact_regressor(const Workspace& t, const TaskVector& fe) {
     const Scalar e11 = fe(0) * t.c1 + fe(1) * t.s1;
     const Scalar e12 = fe(0) * t.c12 + fe(1) * t.s12;
     ContactRegressor Y;
@@ -164,7 +165,7 @@ class TwoLinkArm {
 
   // --- Dynamics, at any dynamic parameters -----------------------------------------------------
 
-  static JointMatrix inertia(const Trig& t, const DynParams& d) {
+  static JointMatrix inertia(const Workspace& t, const DynParams& d) {
     JointMatrix M;
     const Scalar m12 = d(2) + d(1) * t.c2;
     M << d(0) + Scalar(2) * d(1) * t.c2, m12, m12, d(2);
@@ -173,24 +174,24 @@ class TwoLinkArm {
 
   /// C(q, qd) qd with the C of [AI] Section 5 (right product, but not the Christoffel
   /// factorisation).
-  static JointVector coriolis(const Trig& t, const JointVector& qd, const DynParams& d) {
+  static JointVector coriolis(const Workspace& t, const JointVector& qd, const DynParams& d) {
     const Scalar h = d(1) * t.s2;
     return JointVector(-h * (Scalar(2) * qd(0) + qd(1)) * qd(1), h * qd(0) * qd(0));
   }
 
-  static JointVector gravity(const Trig& t, const DynParams& d) {
+  static JointVector gravity(const Workspace& t, const DynParams& d) {
     return JointVector(d(3) * t.s1 + d(4) * t.s12, d(4) * t.s12);
   }
 
   /// Potential energy U with g = dU/dq: -(theta_d4 cos q1 + theta_d5 cos(q1 + q2)) (zero at the
   /// horizontal).
-  static Scalar potential_energy(const Trig& t, const DynParams& d) {
+  static Scalar potential_energy(const Workspace& t, const DynParams& d) {
     return -(d(3) * t.c1 + d(4) * t.c12);
   }
 
   /// Dynamic regressor of Property 3 as written in [AI] Section 5:
   /// Y_d(q, qd, qdd) theta_d = M(q) qdd + C(q, qd) qd + g(q).
-  static DynRegressor dynamic_regressor(const Trig& t, const JointVector& qd,
+  static DynRegressor dynamic_regressor(const Workspace& t, const JointVector& qd,
                                         const JointVector& qdd) {
     DynRegressor Y;
     const Scalar y12 =
@@ -202,17 +203,17 @@ class TwoLinkArm {
 
   // --- The same functions at this arm's own (true) parameters: the plant interface -------------
 
-  TaskVector position(const Trig& t) const { return position(t, theta_k_); }
-  Jacobian jacobian(const Trig& t) const { return jacobian(t, theta_k_); }
-  TaskVector jacobian_dot_qdot(const Trig& t, const JointVector& qd) const {
+  TaskVector position(const Workspace& t) const { return position(t, theta_k_); }
+  Jacobian jacobian(const Workspace& t) const { return jacobian(t, theta_k_); }
+  TaskVector jacobian_dot_qdot(const Workspace& t, const JointVector& qd) const {
     return jacobian_dot_qdot(t, qd, theta_k_);
   }
-  JointMatrix inertia(const Trig& t) const { return inertia(t, theta_d_); }
-  JointVector coriolis(const Trig& t, const JointVector& qd) const {
+  JointMatrix inertia(const Workspace& t) const { return inertia(t, theta_d_); }
+  JointVector coriolis(const Workspace& t, const JointVector& qd) const {
     return coriolis(t, qd, theta_d_);
   }
-  JointVector gravity(const Trig& t) const { return gravity(t, theta_d_); }
-  Scalar potential_energy(const Trig& t) const { return potential_energy(t, theta_d_); }
+  JointVector gravity(const Workspace& t) const { return gravity(t, theta_d_); }
+  Scalar potential_energy(const Workspace& t) const { return potential_energy(t, theta_d_); }
 
   /// Inverse kinematics of (1): the joint angles that put the end effector at x, on the chosen
   /// elbow branch; empty when x is out of reach.

@@ -149,8 +149,8 @@ void with_loop(const ImpedanceScenario& s, F&& f) {
     if (s.clip_torque) {
       options.torque_limit = s.torque_limit;
     }
-    const Loop loop(plant, Controller(potential, s.gains, s.theta_d0, s.theta_k0), environment,
-                    trajectory, options);
+    const Loop loop(plant, Controller(plant, potential, s.gains, s.theta_d0, s.theta_k0),
+                    environment, trajectory, options);
     f(loop, loop.initial_state(q0, Arm::JointVector::Zero()));
   };
   auto with_path = [&](const auto& potential) {

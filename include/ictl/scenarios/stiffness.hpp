@@ -170,7 +170,7 @@ inline StiffnessScenario stiffness_t3a_rotradi() {
   s.name = "stiffness_t3a_rotradi";
   s.q0 = detail::degrees(-5, 55, -85);
   const Rotradi<double> arm;
-  const Eigen::Vector3d x0 = arm.position(Rotradi<double>::trig(s.q0));
+  const Eigen::Vector3d x0 = arm.position(Rotradi<double>::workspace(s.q0));
   detail::test2_path(s, x0, x0 - detail::test1_start());
   return s;
 }

@@ -132,19 +132,19 @@ class ClosedLoop {
     MeasurementType m;
     m.q = q;
     m.qd = qd;
-    const auto trig = Model::trig(q);
-    m.x = plant_.position(trig);
-    m.fe = environment_.force(m.x, plant_.jacobian(trig) * qd);
+    const auto ws = plant_.workspace(q);
+    m.x = plant_.position(ws);
+    m.fe = environment_.force(m.x, plant_.jacobian(ws) * qd);
     return m;
   }
 
   /// Plant acceleration under the applied torque tau (after the limits), with the contact force.
   JointVector plant_acceleration(const JointVector& q, const JointVector& qd,
                                  const JointVector& tau) const {
-    const auto trig = Model::trig(q);
-    const TaskVector x = plant_.position(trig);
-    const TaskVector fe = environment_.force(x, plant_.jacobian(trig) * qd);
-    return forward_dynamics(plant_, trig, qd, tau, fe);
+    const auto ws = plant_.workspace(q);
+    const TaskVector x = plant_.position(ws);
+    const TaskVector fe = environment_.force(x, plant_.jacobian(ws) * qd);
+    return forward_dynamics(plant_, ws, qd, tau, fe);
   }
 
   /// The actuator limits (2): tau_i = T_i sat(u_i / T_i).
@@ -159,9 +159,9 @@ class ClosedLoop {
     m.q = X.template head<N>();
     m.qd = X.template segment<N>(N);
     s.controller_state = X.template tail<NC>();
-    const auto trig = Model::trig(m.q);
-    const auto J = plant_.jacobian(trig);
-    m.x = plant_.position(trig);
+    const auto ws = plant_.workspace(m.q);
+    const auto J = plant_.jacobian(ws);
+    m.x = plant_.position(ws);
     s.xdot = J * m.qd;
     m.fe = environment_.force(m.x, s.xdot);
     s.reference = trajectory_.at(t);
@@ -169,7 +169,7 @@ class ClosedLoop {
     if (!options_.measured_acceleration) {
       s.output = controller_.evaluate(m, s.reference, s.controller_state);
       s.tau = saturate(s.output.u);
-      s.qdd = forward_dynamics(plant_, trig, m.qd, s.tau, m.fe);
+      s.qdd = forward_dynamics(plant_, ws, m.qd, s.tau, m.fe);
       return s;
     }
 
@@ -181,9 +181,9 @@ class ClosedLoop {
       m.qdd = JointVector::Unit(i);
       D.col(i) = controller_.evaluate(m, s.reference, s.controller_state).u - u0;
     }
-    const JointVector h = plant_.coriolis(trig, m.qd) + plant_.gravity(trig) +
-                          J.transpose() * m.fe + plant_.friction().viscous().cwiseProduct(m.qd);
-    m.qdd = (plant_.inertia(trig) - D).partialPivLu().solve(u0 - h);
+    const JointVector h = plant_.coriolis(ws, m.qd) + plant_.gravity(ws) + J.transpose() * m.fe +
+                          plant_.friction().viscous().cwiseProduct(m.qd);
+    m.qdd = (plant_.inertia(ws) - D).partialPivLu().solve(u0 - h);
     s.output = controller_.evaluate(m, s.reference, s.controller_state);
     s.tau = s.output.u;
     s.qdd = m.qdd;

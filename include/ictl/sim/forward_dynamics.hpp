@@ -19,9 +19,10 @@
 namespace ictl {
 
 /// Joint accelerations of `model` at (q, qd) under applied torque tau and contact force fe.
-/// `trig` is model.trig(q), shared with the caller's other evaluations at the same q.
+/// `ws` is model.workspace(q), shared with the caller's other evaluations at the same q.
 template <class Model>
-typename Model::JointVector forward_dynamics(const Model& model, const typename Model::Trig& trig,
+typename Model::JointVector forward_dynamics(const Model& model,
+                                             const typename Model::Workspace& ws,
                                              const typename Model::JointVector& qd,
                                              const typename Model::JointVector& tau,
                                              const typename Model::TaskVector& fe) {
@@ -31,9 +32,9 @@ typename Model::JointVector forward_dynamics(const Model& model, const typename 
   constexpr int n = Model::kDof;
 
   const auto& friction = model.friction();
-  const JointMatrix M = model.inertia(trig);
-  const JointVector b = tau - model.coriolis(trig, qd) - model.gravity(trig) -
-                        model.jacobian(trig).transpose() * fe - friction.viscous().cwiseProduct(qd);
+  const JointMatrix M = model.inertia(ws);
+  const JointVector b = tau - model.coriolis(ws, qd) - model.gravity(ws) -
+                        model.jacobian(ws).transpose() * fe - friction.viscous().cwiseProduct(qd);
 
   if (!friction.has_coulomb()) {
     return M.ldlt().solve(b);

@@ -11,10 +11,10 @@ int main() try {
   }
   using Arm = ictl::TwoLinkArm<double>;
   const auto s = ictl::scenarios::impedance_t1_lissajous();
-  const ictl::AdaptiveImpedanceController<Arm> law(ictl::PdPotential<double, 2>(s.K_P), s.gains,
-                                                   s.theta_d0, s.theta_k0);
-  Arm::TaskVector x0 =
-      Arm::position(Arm::trig(Arm::JointVector(0.0, 1.5707963267948966)), Arm::table1_kinematics());
+  const ictl::AdaptiveImpedanceController<Arm> law(Arm(), ictl::PdPotential<double, 2>(s.K_P),
+                                                   s.gains, s.theta_d0, s.theta_k0);
+  Arm::TaskVector x0 = Arm::position(Arm::workspace(Arm::JointVector(0.0, 1.5707963267948966)),
+                                     Arm::table1_kinematics());
   ictl::Measurement<double, 2, 2> m;
   m.q << 0.0, 1.5707963267948966;
   m.x = x0;
