@@ -47,6 +47,30 @@ target_include_directories(ictl INTERFACE
 target_link_libraries(ictl INTERFACE Eigen3::Eigen)
 target_compile_features(ictl INTERFACE cxx_std_17)
 
+# --- Optional components: headers with one more dependency each --------------------------------
+# ictl::urdf: chains from URDF files (Debian's liburdfdom-dev).
+find_package(urdfdom QUIET)
+if(urdfdom_FOUND)
+  add_library(ictl_urdf INTERFACE)
+  add_library(ictl::urdf ALIAS ictl_urdf)
+  set_target_properties(ictl_urdf PROPERTIES EXPORT_NAME urdf)
+  target_link_libraries(ictl_urdf INTERFACE ictl urdfdom::urdfdom_model)
+else()
+  message(STATUS "ictl: urdfdom not found, no ictl::urdf (apt-get install liburdfdom-dev)")
+endif()
+# ictl::mujoco: MuJoCo as a plant, and chains from MJCF (Debian's libmujoco-dev, libqhull-dev).
+find_package(mujoco QUIET)
+if(mujoco_FOUND AND EXISTS /usr/include/libqhull_r)
+  set(ICTL_HAVE_MUJOCO ON)
+  add_library(ictl_mujoco INTERFACE)
+  add_library(ictl::mujoco ALIAS ictl_mujoco)
+  set_target_properties(ictl_mujoco PROPERTIES EXPORT_NAME mujoco)
+  target_link_libraries(ictl_mujoco INTERFACE ictl mujoco::mujoco)
+else()
+  set(ICTL_HAVE_MUJOCO OFF)
+  message(STATUS "ictl: MuJoCo not found, no ictl::mujoco (apt-get install libmujoco-dev libqhull-dev)")
+endif()
+
 # --- Install and package config ----------------------------------------------------------------
 include(CMakePackageConfigHelpers)
 set(ICTL_CMAKE_DIR "${CMAKE_INSTALL_DATADIR}/cmake/ictl")  # header-only: architecture independent
@@ -54,8 +78,18 @@ install(TARGETS ictl EXPORT ictlTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # Robot description files (MJCF), found by users through ictl_MODEL_DIR / ictl_MJCF_DIR.
 set(ICTL_MODEL_DIR "${CMAKE_INSTALL_DATADIR}/ictl")
-install(DIRECTORY models/mjcf DESTINATION ${ICTL_MODEL_DIR})
+install(DIRECTORY models/mjcf models/urdf DESTINATION ${ICTL_MODEL_DIR})
 install(EXPORT ictlTargets NAMESPACE ictl:: DESTINATION ${ICTL_CMAKE_DIR})
+# Each optional component in its own export set, loaded by the package config only where its
+# dependency is found on the user's machine.
+if(TARGET ictl_urdf)
+  install(TARGETS ictl_urdf EXPORT ictlUrdfTargets)
+  install(EXPORT ictlUrdfTargets NAMESPACE ictl:: DESTINATION ${ICTL_CMAKE_DIR})
+endif()
+if(TARGET ictl_mujoco)
+  install(TARGETS ictl_mujoco EXPORT ictlMujocoTargets)
+  install(EXPORT ictlMujocoTargets NAMESPACE ictl:: DESTINATION ${ICTL_CMAKE_DIR})
+endif()
 configure_package_config_file(cmake/ictlConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/ictlConfig.cmake" INSTALL_DESTINATION ${ICTL_CMAKE_DIR}
   PATH_VARS ICTL_MODEL_DIR)

@@ -5,11 +5,10 @@ add_executable(ictl_user_loop user_loop.cpp)
 target_link_libraries(ictl_user_loop PRIVATE ictl::ictl ictl_warnings)
 
 # Paper scenarios on MuJoCo, when Debian's libmujoco-dev (with libqhull-dev) is installed.
-find_package(mujoco QUIET)
 # Left out of sanitizer builds: no test runs it, and the suite there is about the tests.
-if(mujoco_FOUND AND EXISTS /usr/include/libqhull_r AND NOT ICTL_SANITIZE)
+if(TARGET ictl_mujoco AND NOT ICTL_SANITIZE)
   add_executable(ictl_reproduce_mujoco reproduce_mujoco.cpp)
-  target_link_libraries(ictl_reproduce_mujoco PRIVATE ictl::ictl ictl_warnings mujoco::mujoco)
+  target_link_libraries(ictl_reproduce_mujoco PRIVATE ictl::mujoco ictl_warnings)
   target_compile_definitions(ictl_reproduce_mujoco PRIVATE ICTL_MJCF_DIR="${PROJECT_SOURCE_DIR}/models/mjcf")
 else()
   message(STATUS "ictl: MuJoCo not found, ictl_reproduce_mujoco skipped (apt-get install libmujoco-dev libqhull-dev)")

@@ -13,7 +13,7 @@ if [[ "$mode" != "full" && "$mode" != "--ci" ]]; then
 fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev clang-format clang-tidy \
-  doxygen libbenchmark-dev liborocos-kdl-dev libmujoco-dev libqhull-dev
+  doxygen libbenchmark-dev liborocos-kdl-dev libmujoco-dev libqhull-dev liburdfdom-dev libkdl-parser-dev
 cd "$root"
 mapfile -t files < <(git ls-files '*.hpp' '*.cpp')
 clang-format --dry-run -Werror "${files[@]}"

@@ -4,7 +4,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev libbenchmark-dev \
-  liborocos-kdl-dev libmujoco-dev libqhull-dev doxygen
+  liborocos-kdl-dev libmujoco-dev libqhull-dev doxygen liburdfdom-dev libkdl-parser-dev
 build="$root/build/test"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DICTL_WERROR=ON >/dev/null
 cmake --build "$build" -j2

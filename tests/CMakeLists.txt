@@ -54,13 +54,11 @@ else()
   message(STATUS "ictl: Orocos KDL not found, test_kdl skipped (apt-get install liborocos-kdl-dev)")
 endif()
 
-# MuJoCo models and runs against the closed forms and the built-in plant, when libmujoco-dev (and
-# libqhull-dev, which its CMake target names) are installed.
-find_package(mujoco QUIET)
-if(mujoco_FOUND AND EXISTS /usr/include/libqhull_r)
+# MuJoCo models and runs against the closed forms and the built-in plant (ictl::mujoco).
+if(TARGET ictl_mujoco)
   ictl_test(test_mujoco)
   target_include_directories(test_mujoco PRIVATE ${PROJECT_SOURCE_DIR}/bench)
-  target_link_libraries(test_mujoco PRIVATE mujoco::mujoco)
+  target_link_libraries(test_mujoco PRIVATE ictl::mujoco)
   target_compile_definitions(test_mujoco PRIVATE ICTL_MJCF_DIR="${PROJECT_SOURCE_DIR}/models/mjcf")
 else()
   message(STATUS "ictl: MuJoCo not found, test_mujoco skipped (apt-get install libmujoco-dev libqhull-dev)")
@@ -69,3 +67,34 @@ ictl_test(test_reliability)
 ictl_test(test_model_check)
 ictl_test(test_measurement_model)
 ictl_test(test_chain)
+
+# Chains from URDF (ictl::urdf), against Orocos KDL built from the same files when kdl_parser is
+# there (Debian's libkdl-parser-dev).
+if(TARGET ictl_urdf)
+  ictl_test(test_chain_urdf)
+  target_link_libraries(test_chain_urdf PRIVATE ictl::urdf)
+  target_compile_definitions(test_chain_urdf PRIVATE ICTL_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+  # Debian's kdl_parser CMake package needs ROS 2's ament: the library and header are found directly.
+  find_library(ICTL_KDL_PARSER_LIBRARY kdl_parser)
+  find_path(ICTL_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp)
+  if(ICTL_KDL_PARSER_LIBRARY AND ICTL_KDL_PARSER_INCLUDE AND orocos_kdl_FOUND)
+    target_compile_definitions(test_chain_urdf PRIVATE ICTL_HAVE_KDL_PARSER)
+    target_include_directories(test_chain_urdf PRIVATE ${ICTL_KDL_PARSER_INCLUDE} ${orocos_kdl_INCLUDE_DIRS})
+    target_link_libraries(test_chain_urdf PRIVATE ${ICTL_KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES})
+  else()
+    message(STATUS "ictl: kdl_parser not found, the KDL comparison of test_chain_urdf is left out (apt-get install libkdl-parser-dev)")
+  endif()
+else()
+  message(STATUS "ictl: urdfdom not found, test_chain_urdf skipped (apt-get install liburdfdom-dev)")
+endif()
+
+# Chains from MJCF (ictl::mujoco), against MuJoCo on the same files and the URDF loads.
+if(TARGET ictl_mujoco)
+  ictl_test(test_chain_mjcf)
+  target_link_libraries(test_chain_mjcf PRIVATE ictl::mujoco)
+  target_compile_definitions(test_chain_mjcf PRIVATE ICTL_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+  if(TARGET ictl_urdf)
+    target_link_libraries(test_chain_mjcf PRIVATE ictl::urdf)
+    target_compile_definitions(test_chain_mjcf PRIVATE ICTL_HAVE_URDF)
+  endif()
+endif()

@@ -2,7 +2,8 @@
 // TwoLinkArm, Scara and Rotradi (tests/test_chain.cpp checks that they agree to round-off), and the
 // same data as models/urdf/*.urdf and models/mjcf/*.xml. Inertia components about axes a planar
 // robot never turns about are not given by the papers; they are chosen physical (each body a
-// rod-like tensor within the triangle inequality) and do not enter the papers' dynamics.
+// tensor within the triangle inequality, the values of the MJCF files) and do not enter the papers'
+// dynamics. The SCARA's quill is a point mass here (MuJoCo needs 1e-9 kg m^2 in its file).
 #pragma once
 
 #include <Eigen/Core>
@@ -50,10 +51,10 @@ inline ChainDescription two_link_arm() {
   const Eigen::Vector3d axis(0, -1, 0);
   d.joints = {detail::revolute("joint1", Eigen::Vector3d::Zero(), axis, 2.288, 8.049),
               detail::revolute("joint2", Eigen::Vector3d(0, 0, -b.l1), axis, 0.175, 1.734)};
-  d.bodies = {detail::body("link1", b.m1, Eigen::Vector3d(0, 0, -b.lc1),
-                           Eigen::Vector3d(b.I1, b.I1, 0.1 * b.I1)),
-              detail::body("link2", b.m2, Eigen::Vector3d(0, 0, -b.lc2),
-                           Eigen::Vector3d(b.I2, b.I2, 0.1 * b.I2))};
+  d.bodies = {
+      detail::body("link1", b.m1, Eigen::Vector3d(0, 0, -b.lc1), Eigen::Vector3d(b.I1, b.I1, b.I1)),
+      detail::body("link2", b.m2, Eigen::Vector3d(0, 0, -b.lc2),
+                   Eigen::Vector3d(b.I2, b.I2, b.I2))};
   d.tool = Eigen::Vector3d(0, 0, -b.l2);
   d.gravity = Eigen::Vector3d(0, 0, -b.g);
   return d;
@@ -84,11 +85,11 @@ inline ChainDescription scara() {
   quill.coulomb = 0.7;
   d.joints = {detail::revolute("joint1", Eigen::Vector3d::Zero(), z, 1.158, 6.571),
               detail::revolute("joint2", Eigen::Vector3d(0.45, 0, 0), z, 0.325, 1.008), quill};
-  d.bodies = {detail::body("link1", 5.0, Eigen::Vector3d(0.2, 0, 0),
-                           Eigen::Vector3d(0.1 * 1.6586, 1.6586, 1.6586)),
-              detail::body("link2", 2.0, Eigen::Vector3d(0.094, 0, 0),
-                           Eigen::Vector3d(0.1 * 0.091228, 0.091228, 0.091228)),
-              detail::body("quill", 1.16, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero())};
+  d.bodies = {
+      detail::body("link1", 5.0, Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d(1.0, 1.0, 1.6586)),
+      detail::body("link2", 2.0, Eigen::Vector3d(0.094, 0, 0),
+                   Eigen::Vector3d(0.06, 0.06, 0.091228)),
+      detail::body("quill", 1.16, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero())};
   d.gravity = Eigen::Vector3d(0, 0, -9.81);
   return d;
 }
@@ -107,7 +108,7 @@ inline ChainDescription rotradi() {
       detail::revolute("joint2", Eigen::Vector3d(p.d, 0, 0), x, p.viscous(1)),
       detail::revolute("joint3", Eigen::Vector3d(0, 0, -p.l2), x, p.viscous(2))};
   d.bodies = {
-      detail::body("column", 1.0, Eigen::Vector3d::Zero(), Eigen::Vector3d(p.I1zz, p.I1zz, p.I1zz)),
+      detail::body("column", 1.0, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0.5, p.I1zz)),
       detail::body("upper_arm", p.m2, Eigen::Vector3d(0, 0, -p.lc2),
                    Eigen::Vector3d(p.I2a, p.I2b, p.I2c)),
       detail::body("forearm", p.m3, Eigen::Vector3d(0, 0, -p.lc3),
