@@ -28,3 +28,14 @@ if(ICTL_BUILD_TESTS)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/diverging_run
                    -P ${PROJECT_SOURCE_DIR}/tests/cli/diverging_run.cmake)
 endif()
+
+# Both laws on an arm given by its URDF, in the simulator and on MuJoCo (ictl::urdf, ictl::mujoco).
+if(TARGET ictl_urdf AND TARGET ictl_mujoco AND NOT ICTL_SANITIZE)
+  add_executable(ictl_urdf_arm urdf_arm.cpp)
+  target_link_libraries(ictl_urdf_arm PRIVATE ictl::urdf ictl::mujoco ictl_warnings)
+  target_compile_definitions(ictl_urdf_arm PRIVATE ICTL_URDF_DIR="${PROJECT_SOURCE_DIR}/models/urdf"
+                             ICTL_MJCF_DIR="${PROJECT_SOURCE_DIR}/models/mjcf")
+  if(ICTL_BUILD_TESTS)
+    add_test(NAME urdf_arm COMMAND ictl_urdf_arm)
+  endif()
+endif()

@@ -38,6 +38,7 @@ struct Options {
   std::optional<double> ring_phase;
   std::optional<std::string> potential;
   std::optional<Eigen::Vector3d> kp, kd;
+  bool chain = false;  // [SS]: the robots as generic chains
   // The fixed-period loop and its sensor model.
   std::optional<double> period;
   std::optional<Eigen::Vector4d> noise;  // standard deviations on q, qd, x, f_e
@@ -151,6 +152,8 @@ constexpr const char* kUsage = R"(usage: ictl_reproduce [OPTION...] [all | SCENA
   --ring-phase RAD      [AI] Test 2: phase of the circle (41) (0 as printed)
   --potential pd|tanh   [AI]: the PD potential (34) (default) or Tanh(P)D (Remark 1)
   --form sp-sd|spd      [SS]: the SP-SD form (20)-(22) (default) or SPD (23)-(24)
+  --chain               [SS]: the robot as an ictl::ChainModel from its bodies instead of its
+                        closed form; writes <scenario>_chain.csv
   --kp KX,KY,KZ         [SS]: the diagonal of K_P instead of the scenario's
   --kd KX,KY,KZ         [SS]: the diagonal of K_D instead of the scenario's
   --period DT           run in a fixed-period loop of period DT [s] (ictl::step, zero-order hold,
@@ -325,6 +328,7 @@ void apply(const Options& o, ictl::scenarios::StiffnessScenario& s) {
   if (o.form) {
     s.form = *o.form;
   }
+  s.chain = o.chain;
 }
 
 // |det J| of ROTRADI over the q2-q3 plane at q1 = -5 deg, for [SS] Fig. 11.
@@ -348,8 +352,9 @@ void write_singularity_map(const std::string& path) {
 // Runs one stiffness scenario, writes its CSV (with V of (29)) and prints its summary.
 void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   apply(o, s);
-  const std::string path =
-      (std::filesystem::path(o.out) / (s.name + o.rate() + o.suffix + ".csv")).string();
+  const std::string path = (std::filesystem::path(o.out) /
+                            (s.name + (s.chain ? "_chain" : "") + o.rate() + o.suffix + ".csv"))
+                               .string();
   ictl::CsvWriter csv(path);
   Eigen::Vector3d peak = Eigen::Vector3d::Zero(), xbar_end = Eigen::Vector3d::Zero(),
                   fe_end = Eigen::Vector3d::Zero();
@@ -400,9 +405,10 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
   });
   csv.close();
 
-  std::printf("%s%s%s: %.1f s %s, %s\n", s.name.c_str(), o.rate().c_str(), o.suffix.c_str(),
-              s.duration, run_kind(s.step, o).c_str(),
-              s.form == ictl::StiffnessForm::sp_sd ? "SP-SD" : "SPD");
+  std::printf("%s%s%s%s: %.1f s %s, %s%s\n", s.name.c_str(), s.chain ? "_chain" : "",
+              o.rate().c_str(), o.suffix.c_str(), s.duration, run_kind(s.step, o).c_str(),
+              s.form == ictl::StiffnessForm::sp_sd ? "SP-SD" : "SPD",
+              s.chain ? ", the robot as a generic chain" : "");
   std::printf("  design: %s%s\n", design.c_str(),
               s.rule == ictl::DesignRule::remark2 ? " [scenario opts into Remark 2]" : "");
   std::printf("  at x_d, %s\n", accuracy_at_target.c_str());
@@ -480,6 +486,8 @@ int main(int argc, char** argv) {
       if (*o.potential != "pd" && *o.potential != "tanh") {
         usage("--potential is pd or tanh");
       }
+    } else if (a == "--chain") {
+      o.chain = true;
     } else if (a == "--kp") {
       o.kp = triple(a, value());
     } else if (a == "--kd") {

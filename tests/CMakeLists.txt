@@ -67,6 +67,7 @@ ictl_test(test_reliability)
 ictl_test(test_model_check)
 ictl_test(test_measurement_model)
 ictl_test(test_chain)
+ictl_test(test_chain_scenarios)
 
 # Chains from URDF (ictl::urdf), against Orocos KDL built from the same files when kdl_parser is
 # there (Debian's libkdl-parser-dev).

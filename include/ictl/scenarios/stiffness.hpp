@@ -10,6 +10,8 @@
 
 #include "ictl/controllers/saturating_stiffness.hpp"
 #include "ictl/environment/plane.hpp"
+#include "ictl/models/chain/chain.hpp"
+#include "ictl/models/chain/paper_robots.hpp"
 #include "ictl/models/rotradi.hpp"
 #include "ictl/models/scara.hpp"
 #include "ictl/saturation/functions.hpp"
@@ -52,6 +54,9 @@ struct StiffnessScenario {
   double hold = 2.0;
   double step = 1e-4;
   bool coulomb_friction = true;  ///< the SCARA's Coulomb levels in the plant (ROTRADI has none)
+  /// The robot as an ictl::ChainModel built from its bodies (models/chain/paper_robots.hpp), for
+  /// both the plant and the law, instead of its closed form: the same model to round-off.
+  bool chain = false;
 
   bool tracking() const { return !waypoints.empty(); }
   /// When x_d reaches its last waypoint (0 for a set point).
@@ -220,7 +225,14 @@ void with_loop(const StiffnessScenario& s, F&& f) {
     f(loop, loop.initial_state(s.q0, Eigen::Vector3d::Zero()));
   };
   auto with_robot = [&](const auto& trajectory) {
-    if (s.robot == StiffnessScenario::Robot::rotradi) {
+    if (s.chain) {
+      ChainDescription d =
+          s.robot == StiffnessScenario::Robot::rotradi ? chains::rotradi() : chains::scara();
+      for (auto& j : d.joints) {
+        j.coulomb = s.coulomb_friction ? j.coulomb : 0.0;
+      }
+      go(ChainModel<double, 3>(d), trajectory);
+    } else if (s.robot == StiffnessScenario::Robot::rotradi) {
       go(Rotradi<double>(), trajectory);
     } else {
       Scara<double>::Parameters theta = Scara<double>::paper_parameters();
