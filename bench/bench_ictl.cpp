@@ -704,8 +704,17 @@ class CountingMemoryManager : public benchmark::MemoryManager {
 
 }  // namespace
 
+#ifdef ICTL_BENCH_HAVE_CHAIN
+namespace ictl_bench {
+void check_chain_peers();  // bench_chain.cpp
+}
+#endif
+
 int main(int argc, char** argv) try {
   check_peers();
+#ifdef ICTL_BENCH_HAVE_CHAIN
+  ictl_bench::check_chain_peers();
+#endif
   CountingMemoryManager memory;
   benchmark::RegisterMemoryManager(&memory);
   benchmark::Initialize(&argc, argv);

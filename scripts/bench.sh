@@ -5,7 +5,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev libbenchmark-dev \
-  liborocos-kdl-dev libmujoco-dev libqhull-dev
+  liborocos-kdl-dev libmujoco-dev libqhull-dev liburdfdom-dev libkdl-parser-dev
 build="$root/build/bench"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DICTL_BUILD_TESTS=ON -DICTL_BUILD_BENCHMARKS=ON >/dev/null
 cmake --build "$build" -j2 --target ictl_bench

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "ictl/ictl.hpp"
+#include "ictl/models/chain/chain.hpp"
+#include "ictl/models/chain/paper_robots.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace {
@@ -258,6 +260,40 @@ TEST(NoAllocation, WholeScenarioRunsWithoutCsv) {
     EXPECT_EQ(scope.count(), 0) << s.name;
     EXPECT_GT(samples, 5000) << s.name;
   }
+}
+
+TEST(NoAllocation, ChainModelFunctions) {
+  // A 3-DOF chain with an uncertain tool translation: every function the laws and the simulator
+  // call, once built.
+  using Chain = ictl::ChainModel<double, 3, 3, 1>;
+  const Chain c(ictl::chains::rotradi(), Eigen::Matrix3d::Identity(),
+                {ictl::UncertainTranslation{"tool", Vec3(0, 0, -1)}});
+  const Vec3 q(0.3, 1.1, -0.6), qd(0.5, -0.7, 0.2), qdd(2.0, 1.0, -1.0), fe(1.0, -2.0, 3.0);
+  const Chain::KinParams thk(0.4);
+  const Chain::DynParams thd = 0.9 * c.dynamic_parameters();
+  AllocationScope scope;
+  const auto w = c.workspace(q);
+  keep(c.position(w));
+  keep(c.jacobian(w));
+  keep(c.jacobian_dot_qdot(w, qd));
+  keep(c.position(w, thk));
+  keep(c.jacobian(w, thk));
+  keep(c.jacobian_dot_qdot(w, qd, thk));
+  keep(c.kinematic_regressor(w, qd));
+  keep(c.known_velocity(w, qd));
+  keep(c.contact_regressor(w, fe));
+  keep(c.known_contact_torque(w, fe));
+  keep(c.inertia(w));
+  keep(c.coriolis(w, qd));
+  keep(c.gravity(w));
+  keep(c.inverse_dynamics(w, qd, qdd));
+  keep(c.inertia(w, thd));
+  keep(c.coriolis(w, qd, thd));
+  keep(c.gravity(w, thd));
+  keep(c.dynamic_regressor(w, qd, qdd));
+  keep(c.potential_energy(w));
+  keep(ictl::forward_dynamics(c, w, qd, Vec3(1, 2, 3), fe));
+  EXPECT_EQ(scope.count(), 0);
 }
 
 }  // namespace

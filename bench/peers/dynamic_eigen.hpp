@@ -103,7 +103,8 @@ struct AdaptiveImpedance {
     const VectorXd thd = s.segment(0, 5), thk = s.segment(5, 2);
     const VectorXd x_fe = s.segment(7, 2), v_fe = s.segment(9, 2), w = s.segment(11, 2);
     const MatrixXd Wk = Eigen::Map<const MatrixXd>(s.data() + 13, 2, 2);
-    const VectorXd v_a = s.segment(17, 2);
+    const VectorXd w0 = s.segment(17, 2);  // the filtered known velocity: none on this arm
+    const VectorXd v_a = s.segment(19, 2);
     const VectorXd a_fe =
         M_d.cwiseInverse().cwiseProduct(fe - B_d.cwiseProduct(v_fe) - K_d.cwiseProduct(x_fe));
     const MatrixXd Jh = arm_jacobian(q, thk);
@@ -126,15 +127,15 @@ struct AdaptiveImpedance {
     const VectorXd z = lambda * (x - w);
     const VectorXd thd_dot = Gamma_d.cwiseProduct(Phi_d.transpose() * weighted);
     const VectorXd thk_dot = Gamma_k.cwiseProduct(
-        Phi_e.transpose() * weighted - Wk.transpose() * Lambda_k.cwiseProduct(Wk * thk - z));
+        Phi_e.transpose() * weighted - Wk.transpose() * Lambda_k.cwiseProduct(Wk * thk + w0 - z));
     const MatrixXd Yk = arm_Yk(q, qd);
     const VectorXd Jhdot_qd = arm_jdot_qdot(q, qd, thk) + Yk * thk_dot;
     const MatrixXd Mh = arm_inertia(q, thd);
     const VectorXd u = M0 * Jh.partialPivLu().solve(a - Jhdot_qd) + arm_coriolis(q, qd, thd) +
                        arm_gravity(q, thd) + Jh.transpose() * fe + (Mh - M0) * alpha;
-    sdot.resize(19);
+    sdot.resize(21);
     sdot << thd_dot, thk_dot, v_fe, a_fe, z,
-        Eigen::Map<const VectorXd>(MatrixXd(lambda * (Yk - Wk)).data(), 4), alpha;
+        Eigen::Map<const VectorXd>(MatrixXd(lambda * (Yk - Wk)).data(), 4), -lambda * w0, alpha;
     return u.allFinite() ? u : VectorXd::Zero(q.size());
   }
 };

@@ -155,6 +155,12 @@ class ChainModel {
       const Mat3 K = skew(axis_[k]);
       B1_[k] = Rf_[k] * K;
       B2_[k] = Rf_[k] * K * K;
+      coordinate_axis_[k] = -1;  // the axis along x, y or z: a cheaper rotation and world axis
+      for (int c = 0; c < 3; ++c) {
+        if (axis_[k] == Vec3::Unit(c)) {
+          coordinate_axis_[k] = c;
+        }
+      }
       lower_(k) = Scalar(j.lower);
       upper_(k) = Scalar(j.upper);
       viscous(k) = Scalar(j.viscous);
@@ -231,7 +237,15 @@ class ChainModel {
         w.p[k] = pf_[k] + Rf_[k] * axis_[k] * q(k);
       } else {
         const Scalar s = std::sin(q(k)), c = std::cos(q(k));
-        w.Rl[k] = Rf_[k] + s * B1_[k] + (Scalar(1) - c) * B2_[k];  // Rf Rot(a, q), Rodrigues
+        const int a = coordinate_axis_[k];
+        if (a >= 0) {  // Rf Rot(e_a, q): two columns turn in their plane, the third stays
+          const int i = (a + 1) % 3, j = (a + 2) % 3;
+          w.Rl[k].col(a) = Rf_[k].col(a);
+          w.Rl[k].col(i) = c * Rf_[k].col(i) + s * Rf_[k].col(j);
+          w.Rl[k].col(j) = c * Rf_[k].col(j) - s * Rf_[k].col(i);
+        } else {
+          w.Rl[k] = Rf_[k] + s * B1_[k] + (Scalar(1) - c) * B2_[k];  // Rf Rot(a, q), Rodrigues
+        }
         w.p[k] = pf_[k];
       }
       if (k == 0) {
@@ -241,7 +255,8 @@ class ChainModel {
         w.R0[k] = w.R0[k - 1] * w.Rl[k];
         w.o[k] = w.o[k - 1] + w.R0[k - 1] * w.p[k];
       }
-      w.z[k] = w.R0[k] * axis_[k];
+      w.z[k] = coordinate_axis_[k] >= 0 ? Vec3(w.R0[k].col(coordinate_axis_[k]))
+                                        : Vec3(w.R0[k] * axis_[k]);
     }
     w.tool = w.o[N - 1] + w.R0[N - 1] * tool_;
     return w;
@@ -377,10 +392,13 @@ class ChainModel {
       const Mat3& Rk = w.Rl[k];
       const Vec3& p = w.p[k];
       const Vec3 hr = Rk * h[k];
-      const Mat3 P = skew(p), H = skew(hr);
       m[k - 1] += m[k];
       h[k - 1] += hr + m[k] * p;
-      I[k - 1] += Rk * I[k] * Rk.transpose() - m[k] * P * P - P * H - H * P;
+      // R I R^T - m [p]x^2 - [p]x [Rh]x - [Rh]x [p]x, the last three written out (symmetric):
+      // m (|p|^2 E - p p^T) + 2 (p . Rh) E - p (Rh)^T - (Rh) p^T.
+      Mat3 shift = -(m[k] * p + hr) * p.transpose() - p * hr.transpose();
+      shift.diagonal().array() += m[k] * p.squaredNorm() + Scalar(2) * p.dot(hr);
+      I[k - 1] += Rk * I[k] * Rk.transpose() + shift;
     }
     JointMatrix Mq;
     for (int j = 0; j < N; ++j) {
@@ -702,6 +720,7 @@ class ChainModel {
   std::array<bool, N> constant_axis_{};
   std::array<Vec3, N> axis_;
   std::array<Mat3, N> Rf_, B1_, B2_;
+  std::array<int, N> coordinate_axis_{};
   std::array<Vec3, N> pf_;
   JointVector lower_, upper_;
   Friction friction_;
