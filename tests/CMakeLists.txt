@@ -72,6 +72,9 @@ ictl_test(test_chain_scenarios)
 # Chains from URDF (ictl::urdf), against Orocos KDL built from the same files when kdl_parser is
 # there (Debian's libkdl-parser-dev).
 if(TARGET ictl_urdf)
+  ictl_test(test_redundant_stiffness)
+  target_link_libraries(test_redundant_stiffness PRIVATE ictl::urdf)
+  target_compile_definitions(test_redundant_stiffness PRIVATE ICTL_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
   ictl_test(test_chain_urdf)
   target_link_libraries(test_chain_urdf PRIVATE ictl::urdf)
   target_compile_definitions(test_chain_urdf PRIVATE ICTL_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -358,3 +358,48 @@ TEST(StaticAccuracy, PredictsWhereFrictionStopsTheScara) {
 }
 
 }  // namespace
+
+namespace {
+
+// The torque-envelope tool: given [SS]'s T, B_g, B_J it finds (19)'s u_M of the paper (28.636 for
+// ROTRADI, 33.333 for the SCARA, Section 5.1) and the largest bounds that meet (22)/(24) with the
+// margin asked; the margin per joint is what (16) leaves; a bound beyond the envelope fails.
+TEST(StiffnessEnvelope, ReproducesThePapersDesignNumbersAndIsTheLargest) {
+  const ictl::Rotradi<> r;
+  const ictl::Scara<> s;
+  for (auto form : {ictl::StiffnessForm::sp_sd, ictl::StiffnessForm::spd}) {
+    const auto er = ictl::stiffness_envelope<double, 3, 3>(Vec3(50, 150, 15), r.gravity_bound(),
+                                                           r.jacobian_bound(), form, Vec3(1, 1, 2),
+                                                           Vec3::Constant(0.1), 0.01);
+    const auto es = ictl::stiffness_envelope<double, 3, 3>(Vec3(150, 15, 130), s.gravity_bound(),
+                                                           s.jacobian_bound(), form, Vec3(1, 1, 2),
+                                                           Vec3::Constant(0.1), 0.01);
+    std::printf("envelope, ROTRADI: %s\n", er.report().c_str());
+    EXPECT_NEAR(er.design.u_M, 28.636, 5e-4);
+    EXPECT_NEAR(es.design.u_M, 33.333, 5e-4);
+    for (const auto* e : {&er, &es}) {
+      EXPECT_TRUE(e->design.sufficient());
+      EXPECT_NEAR(e->design.demand, 0.99 * e->design.u_M, 1e-12);
+      EXPECT_NEAR(e->M_P(2) / e->M_P(0), 2.0, 1e-12);  // the weights
+      EXPECT_GT(e->margin.minCoeff(), 0.0);
+    }
+    // 2% more on every bound breaks (22)/(24).
+    const auto bigger = ictl::saturation_design<double, 3, 3>(Vec3(50, 150, 15), r.gravity_bound(),
+                                                              r.jacobian_bound(), 1.02 * er.M_P,
+                                                              1.02 * er.M_D, form);
+    EXPECT_FALSE(bigger.sufficient());
+  }
+  // A null-space bound takes its share of the headroom: u_M = min (T_i - B_gi - B_n)/B_Ji.
+  const auto en = ictl::stiffness_envelope<double, 3, 3>(
+      Vec3(50, 150, 15), r.gravity_bound(), r.jacobian_bound(), ictl::StiffnessForm::sp_sd,
+      Vec3(1, 1, 1), Vec3::Constant(0.1), 0.01, 2.0);
+  EXPECT_NEAR(en.design.u_M, (15 - r.gravity_bound()(2) - 2.0) / r.jacobian_bound()(2), 1e-12);
+  EXPECT_NE(ictl_support::rejection([&] {
+              ictl::stiffness_envelope<double, 3, 3>(Vec3(50, 150, 2), r.gravity_bound(),
+                                                     r.jacobian_bound(), ictl::StiffnessForm::spd,
+                                                     Vec3(1, 1, 1), Vec3::Zero());
+            }).find("T_3 = 2 leaves no headroom"),
+            std::string::npos);
+}
+
+}  // namespace

@@ -12,6 +12,10 @@
 // saturation (2) never engages. Remark 2 notes (19) is only sufficient; the design check reports
 // both readings, and a controller that fails (22)/(24) is built only when its user opts into
 // Remark 2 (then the largest (T_i - B_gi)/B_Ji must still exceed the bound).
+//
+// A redundant arm (n > m, beyond the paper) may add a null-space torque P(q) tau_0 with |tau_0| <=
+// M_N (Gains): the design check then reads u_M = min_i (T_i - B_gi - M_N)/B_Ji, and the bound holds
+// with it (docs/theory.md).
 #pragma once
 
 #include <array>
@@ -20,6 +24,7 @@
 #include <sstream>
 #include <string>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "ictl/controllers/stiffness_design.hpp"
@@ -59,6 +64,13 @@ class SaturatingStiffnessController {
     MeasurementBounds<Scalar> bounds{};
     /// |xbar_j| the user accepts at rest; static_accuracy() warns beyond it (default 1 mm).
     TaskVector accuracy_tolerance = TaskVector::Constant(Scalar(1e-3));
+    /// A redundant arm (n > m): the null-space torque P(q) tau_0 added to (7), with P = I - J^T
+    /// (J J^T + mu^2 I)^-1 J and tau_0 = -k_N qd - k_q (q - posture) scaled down to |tau_0| <=
+    /// M_N (2-norm). Off by default (k_N = k_q = 0); M_N enters the design check.
+    Scalar null_damping = 0;                    ///< k_N [N m s/rad]
+    Scalar posture_stiffness = 0;               ///< k_q [N m/rad]
+    JointVector posture = JointVector::Zero();  ///< the posture q_p the term pulls towards
+    Scalar null_bound = 0;                      ///< M_N [N m]: |tau_0| <= M_N
   };
 
   struct Output {
@@ -87,16 +99,32 @@ class SaturatingStiffnessController {
                      " must be > 0 (infinity for none)");
       }
     }
-    const JointVector B_g = model.gravity_bound();
-    const JointVector B_J = model.jacobian_bound();
+    detail::require_non_negative(where, "null_damping", gains.null_damping);
+    detail::require_non_negative(where, "posture_stiffness", gains.posture_stiffness);
+    detail::require_non_negative(where, "null_bound", gains.null_bound);
+    detail::require_all_finite(where, "posture", gains.posture);
+    const bool null_term = gains.null_damping > 0 || gains.posture_stiffness > 0;
+    if (null_term && N == M) {
+      detail::fail(where, ": the null-space term needs a redundant arm (n = ", N, " > m = ", M,
+                   ")");
+    }
+    if (null_term != (gains.null_bound > 0)) {
+      detail::fail(where, ": null_bound = ", gains.null_bound,
+                   null_term ? " must be > 0 when the null-space term is on"
+                             : " is set but the null-space term is off (k_N = k_q = 0)");
+    }
+    const Scalar B_n = gains.null_bound;
+    // References: a chain returns its bounds by reference, a closed form by value (kept alive).
+    const auto& B_g = model.gravity_bound();
+    const auto& B_J = model.jacobian_bound();
     for (int i = 0; i < N; ++i) {
-      if (!(gains.T(i) > B_g(i))) {
+      if (!(gains.T(i) > B_g(i) + B_n)) {
         detail::fail(where, ": T_", i + 1, " = ", gains.T(i), " must exceed the gravity bound B_g",
-                     i + 1, " = ", B_g(i), " (19)");
+                     i + 1, " = ", B_g(i), B_n > 0 ? " plus the null-space bound" : "", " (19)");
       }
     }
-    design_ =
-        saturation_design<Scalar, N, M>(gains.T, B_g, B_J, bounds(s_P), bounds(s_D), gains.form);
+    design_ = saturation_design<Scalar, N, M>(gains.T, B_g, B_J, bounds(s_P), bounds(s_D),
+                                              gains.form, B_n);
     if (!design_.sufficient()) {
       if (gains.rule == DesignRule::sufficient) {
         detail::fail(where,
@@ -162,7 +190,11 @@ class SaturatingStiffnessController {
         out.u_x(j) = -s_P_[j](kx(j) + gains_.K_D(j) * xd(j));
       }
     }
-    out.u = clip(J.transpose() * out.u_x + model_.gravity(ws));  // (7) with J^T g_x = g
+    out.u = J.transpose() * out.u_x + model_.gravity(ws);  // (7) with J^T g_x = g
+    if constexpr (N > M) {
+      out.u += null_space_torque(J, m);
+    }
+    out.u = clip(out.u);
     if (!detail::all_finite(out.u)) {
       out.u.setZero();
       out.status = ControlStatus::non_finite;
@@ -236,6 +268,24 @@ class SaturatingStiffnessController {
   }
 
  private:
+  // P tau_0 of the redundant arm (see Gains): |tau_0| <= M_N, and P, symmetric with eigenvalues in
+  // [0, 1], has rows of norm <= 1, so |(P tau_0)_i| <= M_N = B_n whatever the configuration. The
+  // damping part -c(qd) P qd with c >= 0 only removes energy (qd^T P qd >= 0), so V of (29) still
+  // decreases; the posture part keeps the bound but is not covered by (29) (docs/theory.md).
+  JointVector null_space_torque(const Matrix<Scalar, M, N>& J,
+                                const MeasurementType& m) const noexcept {
+    JointVector tau0 =
+        -gains_.null_damping * m.qd - gains_.posture_stiffness * (m.q - gains_.posture);
+    const Scalar n = tau0.norm();
+    if (n > gains_.null_bound) {
+      tau0 *= gains_.null_bound / n;
+    }
+    // mu^2 = 1e-12 ||J||_F^2: keeps J J^T invertible through a singularity at no visible cost.
+    Matrix<Scalar, M, M> A = J * J.transpose();
+    A.diagonal().array() += Scalar(1e-12) * J.squaredNorm() + std::numeric_limits<Scalar>::min();
+    return tau0 - J.transpose() * A.ldlt().solve(J * tau0);
+  }
+
   // |u_i| <= T_i: a no-op where the design's bound holds, the guarantee where it does not.
   JointVector clip(const JointVector& u) const { return u.cwiseMax(-gains_.T).cwiseMin(gains_.T); }
 

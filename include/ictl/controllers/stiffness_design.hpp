@@ -15,6 +15,7 @@
 // axis at its extreme), evaluated at one configuration.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -43,10 +44,11 @@ enum class DesignRule {
 /// The design check of (19) with (22) or (24), in both readings.
 template <typename Scalar, int N>
 struct SaturationDesign {
-  Vector<Scalar, N> headroom;  ///< (T_i - B_gi)/B_Ji
+  Vector<Scalar, N> headroom;  ///< (T_i - B_gi - B_n)/B_Ji (infinite where B_Ji = 0)
   Scalar u_M = 0;              ///< (19): the smallest headroom
-  Scalar u_M_remark2 = 0;      ///< the largest headroom
+  Scalar u_M_remark2 = 0;      ///< the largest finite headroom
   Scalar demand = 0;           ///< sqrt(sum (M_Pj + M_Dj)^2), (22), or sqrt(sum M_Pj^2), (24)
+  Scalar null_bound = 0;       ///< B_n: the bound of a redundant arm's null-space torque (0: none)
   StiffnessForm form = StiffnessForm::sp_sd;
 
   bool sufficient() const { return demand < u_M; }
@@ -57,30 +59,45 @@ struct SaturationDesign {
     os.precision(5);
     os << (form == StiffnessForm::sp_sd ? "(22) sqrt(sum (M_Pj + M_Dj)^2) = "
                                         : "(24) sqrt(sum M_Pj^2) = ")
-       << demand << "; (T_i - B_gi)/B_Ji = (";
+       << demand << (null_bound > 0 ? "; (T_i - B_gi - B_n)/B_Ji = (" : "; (T_i - B_gi)/B_Ji = (");
     for (int i = 0; i < N; ++i) {
       os << (i ? ", " : "") << headroom(i);
     }
-    os << "); against u_M = min = " << u_M << " (19): " << (sufficient() ? "holds" : "fails")
+    os << ")";
+    if (null_bound > 0) {
+      os << " with the null-space bound B_n = " << null_bound;
+    }
+    os << "; against u_M = min = " << u_M << " (19): " << (sufficient() ? "holds" : "fails")
        << "; against the largest, " << u_M_remark2
        << " (Remark 2): " << (remark2() ? "holds" : "fails");
     return os.str();
   }
 };
 
-/// Computes the design check from the limits T, the bounds B_g (Property 1) and B_J (Property 2)
-/// and the saturation bounds M_P, M_D (M_D unused for SPD).
+/// Computes the design check from the limits T, the bounds B_g (Property 1) and B_J (Property 2),
+/// the saturation bounds M_P, M_D (M_D unused for SPD) and, for a redundant arm, the bound B_n of
+/// its null-space torque: |u_i| <= B_Ji |u_x| + B_gi + B_n. A joint with B_Ji = 0 carries no task
+/// torque (infinite headroom; it needs T_i > B_gi + B_n only) and is left out of the Remark 2
+/// reading.
 template <typename Scalar, int N, int M>
 SaturationDesign<Scalar, N> saturation_design(const Vector<Scalar, N>& T,
                                               const Vector<Scalar, N>& B_g,
                                               const Vector<Scalar, N>& B_J,
                                               const Vector<Scalar, M>& M_P,
-                                              const Vector<Scalar, M>& M_D, StiffnessForm form) {
+                                              const Vector<Scalar, M>& M_D, StiffnessForm form,
+                                              Scalar null_bound = Scalar(0)) {
   SaturationDesign<Scalar, N> d;
   d.form = form;
-  d.headroom = (T - B_g).cwiseQuotient(B_J);
+  d.null_bound = null_bound;
+  d.u_M_remark2 = -std::numeric_limits<Scalar>::infinity();
+  for (int i = 0; i < N; ++i) {
+    d.headroom(i) = B_J(i) > 0 ? (T(i) - B_g(i) - null_bound) / B_J(i)
+                               : std::numeric_limits<Scalar>::infinity();
+    if (B_J(i) > 0) {
+      d.u_M_remark2 = std::max(d.u_M_remark2, d.headroom(i));
+    }
+  }
   d.u_M = d.headroom.minCoeff();
-  d.u_M_remark2 = d.headroom.maxCoeff();
   d.demand = form == StiffnessForm::sp_sd ? (M_P + M_D).norm() : M_P.norm();
   return d;
 }
@@ -184,6 +201,94 @@ Vector<Scalar, M> friction_residual_bound(const Matrix<Scalar, M, N>& J,
     }
   }
   return phi;
+}
+
+}  // namespace ictl
+
+namespace ictl {
+
+/// The largest saturation bounds a stiffness design can have with |u_i| < T_i guaranteed: the
+/// torque-envelope tool (beyond the paper). Given T_i, the bounds B_gi, B_Ji (the chain's certified
+/// ones, or a user's) and B_n of a null-space term, the bounds along the task axes are M_P + M_D
+/// = alpha w (SP-SD, split into M_D = rho (M_P + M_D)) or M_P = alpha w (SPD) for the user's
+/// weights w, with alpha such that (22)/(24) holds with u_M of (19) and a relative margin epsilon:
+/// demand = (1 - epsilon) u_M. The guaranteed margin of joint i is then T_i - B_gi - B_n - B_Ji
+/// demand >= epsilon u_M B_Ji.
+template <typename Scalar, int N, int M>
+struct StiffnessEnvelope {
+  Vector<Scalar, M> M_P = Vector<Scalar, M>::Zero();     ///< bounds of sigma_Pj
+  Vector<Scalar, M> M_D = Vector<Scalar, M>::Zero();     ///< bounds of sigma_Dj (SP-SD)
+  SaturationDesign<Scalar, N> design;                    ///< the check of these bounds
+  Vector<Scalar, N> margin = Vector<Scalar, N>::Zero();  ///< T_i - B_gi - B_n - B_Ji demand
+
+  std::string report() const {
+    std::ostringstream os;
+    os.precision(5);
+    os << "M_P = (";
+    for (int j = 0; j < M; ++j) {
+      os << (j ? ", " : "") << M_P(j);
+    }
+    os << ")";
+    if (design.form == StiffnessForm::sp_sd) {
+      os << ", M_D = (";
+      for (int j = 0; j < M; ++j) {
+        os << (j ? ", " : "") << M_D(j);
+      }
+      os << ")";
+    }
+    os << "; " << design.report() << "; guaranteed margin T_i - |u_i| >= (";
+    for (int i = 0; i < N; ++i) {
+      os << (i ? ", " : "") << margin(i);
+    }
+    os << ")";
+    return os.str();
+  }
+};
+
+/// \param T, B_g, B_J limits and bounds (B_Ji = 0 for a joint the task never loads)
+/// \param form    SP-SD (22) or SPD (24)
+/// \param weights w > 0 per task axis (their ratio matters, not their size)
+/// \param split   rho in [0, 1): the share of M_D in M_P + M_D per axis (SP-SD only)
+/// \param epsilon relative margin in (0, 1)
+/// \param null_bound B_n of a null-space term (0 for none)
+/// \throws std::invalid_argument for weights <= 0, a split or margin out of range, or limits that
+///         leave no headroom (T_i <= B_gi + B_n)
+template <typename Scalar, int N, int M>
+StiffnessEnvelope<Scalar, N, M> stiffness_envelope(
+    const Vector<Scalar, N>& T, const Vector<Scalar, N>& B_g, const Vector<Scalar, N>& B_J,
+    StiffnessForm form, const Vector<Scalar, M>& weights, const Vector<Scalar, M>& split,
+    Scalar epsilon = Scalar(0.01), Scalar null_bound = Scalar(0)) {
+  constexpr const char* where = "ictl::stiffness_envelope";
+  detail::require_positive_diagonal(where, "weights", weights);
+  detail::require_all_non_negative(where, "split", split);
+  if (!((split.array() < Scalar(1)).all())) {
+    detail::fail(where, ": every split must be < 1 (M_P > 0)");
+  }
+  if (!(epsilon > 0 && epsilon < 1)) {
+    detail::fail(where, ": epsilon = ", epsilon, " must lie in (0, 1)");
+  }
+  detail::require_non_negative(where, "null_bound", null_bound);
+  for (int i = 0; i < N; ++i) {
+    if (!(T(i) > B_g(i) + null_bound)) {
+      detail::fail(where, ": T_", i + 1, " = ", T(i), " leaves no headroom over B_g", i + 1, " = ",
+                   B_g(i), null_bound > 0 ? " and the null-space bound" : "");
+    }
+  }
+  StiffnessEnvelope<Scalar, N, M> e;
+  const SaturationDesign<Scalar, N> probe = saturation_design<Scalar, N, M>(
+      T, B_g, B_J, weights, Vector<Scalar, M>::Zero(), form, null_bound);
+  const Scalar alpha = (Scalar(1) - epsilon) * probe.u_M / weights.norm();
+  if (form == StiffnessForm::sp_sd) {
+    e.M_P = alpha * (Vector<Scalar, M>::Ones() - split).cwiseProduct(weights);
+    e.M_D = alpha * split.cwiseProduct(weights);
+  } else {
+    e.M_P = alpha * weights;
+  }
+  e.design = saturation_design<Scalar, N, M>(T, B_g, B_J, e.M_P, e.M_D, form, null_bound);
+  for (int i = 0; i < N; ++i) {
+    e.margin(i) = T(i) - B_g(i) - null_bound - B_J(i) * e.design.demand;
+  }
+  return e;
 }
 
 }  // namespace ictl

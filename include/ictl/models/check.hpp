@@ -439,8 +439,8 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
 
   // --- The design check's bounds: never exceeded. -----------------------------------------------
   if constexpr (detail::has_design_bounds<Model>::value) {
-    const JointVector Bg = model.gravity_bound();
-    const JointVector BJ = model.jacobian_bound();
+    const auto& Bg = model.gravity_bound();
+    const auto& BJ = model.jacobian_bound();
     check("|g_i| <= B_gi and ||J_i^T|| <= B_Ji ([SS] Properties 1-2)", s.exact,
           [&](const Sample& x) {
             const auto t = model.workspace(x.q);

@@ -3,6 +3,8 @@
 // the rigid-body dynamics in ictl/sim/forward_dynamics.hpp.
 #pragma once
 
+#include <cmath>
+
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 
@@ -65,9 +67,46 @@ class JointFriction {
     return Scalar(0);
   }
 
+  /// The same friction plus a smooth, velocity-dependent part (Gaz et al. 2019, identified on the
+  /// Franka Panda): tau_f,i(qd) = phi1_i / (1 + exp(-phi2_i (qd_i + phi3_i))) - phi1_i / (1 +
+  /// exp(-phi2_i phi3_i)), zero at rest, asymmetric where phi3_i != 0. It adds to M qdd + C qd + g
+  /// like the rest of the plant's friction.
+  /// \throws std::invalid_argument unless phi1, phi2 >= 0 and every entry is finite
+  JointFriction with_sigmoid(const JointVector& phi1, const JointVector& phi2,
+                             const JointVector& phi3) const {
+    constexpr const char* where = "ictl::JointFriction::with_sigmoid";
+    detail::require_all_non_negative(where, "phi1", phi1);
+    detail::require_all_non_negative(where, "phi2", phi2);
+    detail::require_all_finite(where, "phi1", phi1);
+    detail::require_all_finite(where, "phi2", phi2);
+    detail::require_all_finite(where, "phi3", phi3);
+    JointFriction f = *this;
+    f.phi1_ = phi1;
+    f.phi2_ = phi2;
+    f.phi3_ = phi3;
+    f.has_sigmoid_ = (phi1.array() > 0).any();
+    return f;
+  }
+  bool has_sigmoid() const { return has_sigmoid_; }
+  const JointVector& sigmoid_phi1() const { return phi1_; }
+  const JointVector& sigmoid_phi2() const { return phi2_; }
+  const JointVector& sigmoid_phi3() const { return phi3_; }
+
+  /// The smooth part alone (zero without one).
+  JointVector smooth_torque(const JointVector& qd) const noexcept {
+    JointVector f = JointVector::Zero();
+    if (has_sigmoid_) {
+      for (int i = 0; i < N; ++i) {
+        f(i) = phi1_(i) / (Scalar(1) + std::exp(-phi2_(i) * (qd(i) + phi3_(i)))) -
+               phi1_(i) / (Scalar(1) + std::exp(-phi2_(i) * phi3_(i)));
+      }
+    }
+    return f;
+  }
+
   /// Viscous plus Coulomb torque at velocity qd, sign(qd) taken literally (no sticking).
   JointVector sliding_torque(const JointVector& qd) const {
-    JointVector f = viscous_.cwiseProduct(qd);
+    JointVector f = viscous_.cwiseProduct(qd) + smooth_torque(qd);
     for (int i = 0; i < N; ++i) {
       f(i) += coulomb(i, qd(i));
     }
@@ -80,6 +119,10 @@ class JointFriction {
   JointVector coulomb_neg_;
   Scalar stick_velocity_ = Scalar(1e-3);
   Scalar relaxation_time_ = Scalar(2e-3);
+  JointVector phi1_ = JointVector::Zero();
+  JointVector phi2_ = JointVector::Zero();
+  JointVector phi3_ = JointVector::Zero();
+  bool has_sigmoid_ = false;
 };
 
 }  // namespace ictl

@@ -182,7 +182,8 @@ class ClosedLoop {
       D.col(i) = controller_.evaluate(m, s.reference, s.controller_state).u - u0;
     }
     const JointVector h = plant_.coriolis(ws, m.qd) + plant_.gravity(ws) + J.transpose() * m.fe +
-                          plant_.friction().viscous().cwiseProduct(m.qd);
+                          plant_.friction().viscous().cwiseProduct(m.qd) +
+                          plant_.friction().smooth_torque(m.qd);
     m.qdd = (plant_.inertia(ws) - D).partialPivLu().solve(u0 - h);
     s.output = controller_.evaluate(m, s.reference, s.controller_state);
     s.tau = s.output.u;

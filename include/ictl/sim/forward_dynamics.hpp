@@ -1,6 +1,8 @@
 // Forward dynamics of a rigid manipulator with joint friction and a contact force:
 //
-//   M(q) qdd + C(q, qd) qd + g(q) + F_v qd + f_c = tau - J^T(q) f_e.
+//   M(q) qdd + C(q, qd) qd + g(q) + F_v qd + f_s(qd) + f_c = tau - J^T(q) f_e,
+//
+// with f_s the smooth part of the friction where it has one (JointFriction::with_sigmoid).
 //
 // Coulomb friction f_c is resolved with a Karnopp stick band: a joint whose speed is below the band
 // is held (its residual speed decays with the friction's relaxation time) as long as the torque
@@ -34,7 +36,8 @@ typename Model::JointVector forward_dynamics(const Model& model,
   const auto& friction = model.friction();
   const JointMatrix M = model.inertia(ws);
   const JointVector b = tau - model.coriolis(ws, qd) - model.gravity(ws) -
-                        model.jacobian(ws).transpose() * fe - friction.viscous().cwiseProduct(qd);
+                        model.jacobian(ws).transpose() * fe - friction.viscous().cwiseProduct(qd) -
+                        friction.smooth_torque(qd);
 
   if (!friction.has_coulomb()) {
     return M.ldlt().solve(b);

@@ -221,6 +221,12 @@ class ChainModel {
   const JointVector& lower_limits() const { return lower_; }
   const JointVector& upper_limits() const { return upper_; }
   const Friction& friction() const { return friction_; }
+  /// The same chain with another plant friction (e.g. JointFriction::with_sigmoid for the Panda).
+  ChainModel with_friction(const Friction& friction) const {
+    ChainModel c = *this;
+    c.friction_ = friction;
+    return c;
+  }
   const TaskMap& task_map() const { return S_; }
   const Vec3& gravity_vector() const { return gravity_; }
   /// theta_k at the description's geometry and theta_d of its bodies (10 per body, see the header).

@@ -1,0 +1,287 @@
+// The saturating stiffness law on a redundant arm (the Franka Panda, n = 7 > m = 3): the bound
+// |u_i| < T_i holds at 10^5 random states with the null-space term on, for designs that meet (22)
+// with its bound; the term's damping only removes energy (V of (29) does not increase, and does
+// with its sign flipped); the torque-rate limit keeps |du/dt| <= r and the bound; the Panda's
+// identified friction reproduces the published values.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ictl/controllers/rate_limit.hpp"
+#include "ictl/ictl.hpp"
+#include "ictl/models/chain/chain.hpp"
+#include "ictl/models/chain/panda.hpp"
+#include "ictl/urdf/load.hpp"
+#include "support/rejection.hpp"
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Panda = ictl::ChainModel<double, 7>;
+using Vec7 = Panda::JointVector;
+using Sat = ictl::LinearTanhSaturation<double>;
+using SatD = ictl::HardSaturation<double>;
+using Law = ictl::SaturatingStiffnessController<Panda, Sat, SatD>;
+
+const Panda& panda() {
+  static const Panda p(ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/panda.urdf",
+                                              "panda_link0", "panda_link8"));
+  return p;
+}
+
+std::array<Sat, 3> sp(const Vec3& M) {
+  return {Sat(0.9 * M(0), M(0)), Sat(0.9 * M(1), M(1)), Sat(0.9 * M(2), M(2))};
+}
+std::array<SatD, 3> sd(const Vec3& M) { return {SatD(M(0)), SatD(M(1)), SatD(M(2))}; }
+
+// P tau_0 written out as docs/theory.md states it: the projector I - J^T (J J^T + mu^2 I)^-1 J with
+// mu^2 = 1e-12 ||J||_F^2, as a dense matrix (the library solves instead).
+Vec7 projected(const Eigen::Matrix<double, 3, 7>& J, const Vec7& tau0) {
+  const Eigen::Matrix3d A =
+      J * J.transpose() + 1e-12 * J.squaredNorm() * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix<double, 7, 7> P =
+      Eigen::Matrix<double, 7, 7>::Identity() - J.transpose() * A.inverse() * J;
+  return P * tau0;
+}
+
+TEST(RedundantStiffness, TheBoundHoldsWithTheNullSpaceTermAtTenToTheFiveStates) {
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
+  const Vec7 T = ictl::chains::panda_torque_limits();
+  double worst = 0;
+  int clipped = 0;
+  for (int d = 0; d < 50; ++d) {
+    Law::Gains g;
+    g.K_P = Vec3(500 + 3000 * unit(gen), 500 + 3000 * unit(gen), 500 + 3000 * unit(gen));
+    g.K_D = Vec3(10 + 200 * unit(gen), 10 + 200 * unit(gen), 10 + 200 * unit(gen));
+    g.T = T;
+    g.form = d % 2 ? ictl::StiffnessForm::spd : ictl::StiffnessForm::sp_sd;
+    g.null_damping = 1 + 20 * unit(gen);
+    g.posture_stiffness = d % 3 ? 0.0 : 50 * unit(gen);
+    g.null_bound = 0.5 + 3 * unit(gen);
+    // Saturation bounds scaled to (0.5 ... 0.999) of u_M with the null-space bound in it.
+    const Vec7 headroom = (T - panda().gravity_bound() - Vec7::Constant(g.null_bound))
+                              .cwiseQuotient(panda().jacobian_bound().cwiseMax(1e-300));
+    const double u_M = headroom.minCoeff();
+    Vec3 MP(unit(gen) + 0.1, unit(gen) + 0.1, unit(gen) + 0.1), MD(unit(gen), unit(gen), unit(gen));
+    MD = MD.cwiseMax(0.01);
+    const double demand = g.form == ictl::StiffnessForm::sp_sd ? (MP + MD).norm() : MP.norm();
+    const double scale = (0.5 + 0.499 * unit(gen)) * u_M / demand;
+    const Law law(panda(), g, sp(MP * scale), sd(MD * scale));
+    ASSERT_TRUE(law.design().sufficient());
+    for (int k = 0; k < 2000; ++k) {
+      Law::MeasurementType m;
+      for (int i = 0; i < 7; ++i) {
+        m.q(i) = panda().lower_limits()(i) +
+                 (panda().upper_limits()(i) - panda().lower_limits()(i)) * unit(gen);
+        m.qd(i) = 3 * sym(gen);
+      }
+      const auto w = panda().workspace(m.q);
+      m.x = panda().position(w) + 0.02 * Vec3(sym(gen), sym(gen), sym(gen));
+      ictl::TaskReference<double, 3> r;
+      r.x = m.x + 0.3 * Vec3(sym(gen), sym(gen), sym(gen));
+      const auto out = law.evaluate(m, r, {});
+      const Eigen::Matrix<double, 3, 7> J = panda().jacobian(w);
+      Vec7 tau0 = -g.null_damping * m.qd - g.posture_stiffness * m.q;
+      if (tau0.norm() > g.null_bound) {
+        tau0 *= g.null_bound / tau0.norm();
+      }
+      const Vec7 u = J.transpose() * out.u_x + panda().gravity(w) + projected(J, tau0);
+      worst = std::max(worst, u.cwiseAbs().cwiseQuotient(T).maxCoeff());
+      clipped += (u - out.u).norm() > 1e-9 * (1 + u.norm());
+    }
+  }
+  std::printf(
+      "10^5 states, null-space term on: max |u_i| / T_i = %.4f before the law's clip, "
+      "which engaged %d times\n",
+      worst, clipped);
+  EXPECT_LT(worst, 1.0);
+  EXPECT_EQ(clipped, 0);
+}
+
+// The law with the sign of its null-space damping flipped (+k_N P qd): a mutant that must be
+// caught.
+struct FlippedNull : Law {
+  using Law::Law;
+  Output evaluate(const MeasurementType& m, const Reference& r, const State& s) const noexcept {
+    Output out = Law::evaluate(m, r, s);
+    const auto w = panda().workspace(m.q);
+    Vec7 tau0 = -gains().null_damping * m.qd;
+    if (tau0.norm() > gains().null_bound) {
+      tau0 *= gains().null_bound / tau0.norm();
+    }
+    out.u -= 2 * projected(panda().jacobian(w), tau0);
+    return out;
+  }
+};
+
+// A set point in free space from a configuration with self-motion: V of (29) (kinetic energy plus
+// the proportional potential; no contact) must not increase with the null-space damping on.
+template <class L = Law>
+double largest_increase_of_V(double null_damping, double* final_speed = nullptr) {
+  Law::Gains g;
+  g.K_P = Vec3(1000, 1000, 1000);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = ictl::chains::panda_torque_limits();
+  g.null_damping = null_damping;
+  g.null_bound = null_damping > 0 ? 2.0 : 0.0;
+  const L law(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)));
+  Vec7 q0, qd0;
+  q0 << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
+  qd0 << 0.4, -0.3, 0.5, 0.2, -0.6, 0.3, 0.8;  // includes self-motion
+  const Vec3 target = panda().position(panda().workspace(q0)) + Vec3(0.03, -0.02, 0.02);
+  using Loop = ictl::ClosedLoop<Panda, L, ictl::FreeSpace<double, 3>, ictl::SetPoint<double, 3>>;
+  const Loop loop(panda(), law, {}, ictl::SetPoint<double, 3>(target));
+  ictl::SimulationSettings set;
+  set.duration = 3.0;
+  set.step = 2e-4;
+  double prev = NAN, rise = 0;
+  ictl::simulate(
+      loop, loop.initial_state(q0, qd0), set, [&](double t, const typename Loop::State& X) {
+        const auto s = loop.signals(t, X);
+        const double V =
+            0.5 * s.measurement.qd.dot(panda().inertia(panda().workspace(s.measurement.q)) *
+                                       s.measurement.qd) +
+            law.proportional_potential(s.output.xbar);
+        if (!std::isnan(prev)) {
+          rise = std::max(rise, V - prev);
+        }
+        prev = V;
+        if (final_speed != nullptr) {
+          *final_speed = s.measurement.qd.norm();
+        }
+      });
+  return rise;
+}
+
+TEST(RedundantStiffness, TheNullSpaceDampingOnlyRemovesEnergy) {
+  // The Panda's plant has no friction here, so without the term nothing damps the self-motion:
+  // measured |qd| after 3 s 4.67 rad/s without, 1.3e-4 rad/s with k_N = 10 (M_N = 2 N m); V never
+  // rises between samples with it, and rises by 6.7 J with the term's sign flipped.
+  double without = 0, with = 0;
+  const double rise_off = largest_increase_of_V(0.0, &without);
+  const double rise_on = largest_increase_of_V(10.0, &with);
+  std::printf(
+      "self-motion after 3 s: |qd| = %.3g rad/s without the term, %.3g with; largest rise "
+      "of V %.3g / %.3g J\n",
+      without, with, rise_off, rise_on);
+  EXPECT_LT(rise_on, 1e-8);
+  EXPECT_LT(with, 0.1 * without);
+  const double rise_flipped = largest_increase_of_V<FlippedNull>(10.0);
+  std::printf("with the null-space damping's sign flipped: largest rise of V %.3g J\n",
+              rise_flipped);
+  EXPECT_GT(rise_flipped, 1e-4);
+}
+
+TEST(RedundantStiffness, TheNullSpaceTermIsValidated) {
+  Law::Gains g;
+  g.K_P = Vec3(1000, 1000, 1000);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = ictl::chains::panda_torque_limits();
+  auto build = [&](auto edit) {
+    Law::Gains h = g;
+    edit(h);
+    Law(panda(), h, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)));
+  };
+  auto has = [](const std::string& msg, const char* part) {
+    return msg.find(part) != std::string::npos;
+  };
+  EXPECT_TRUE(has(ictl_support::rejection([&] { build([](auto& h) { h.null_damping = 5; }); }),
+                  "null_bound = 0 must be > 0 when the null-space term is on"));
+  EXPECT_TRUE(has(ictl_support::rejection([&] { build([](auto& h) { h.null_bound = 1; }); }),
+                  "is set but the null-space term is off"));
+  EXPECT_TRUE(has(ictl_support::rejection([&] { build([](auto& h) { h.null_damping = -1; }); }),
+                  "null_damping = -1 must be >= 0"));
+  EXPECT_TRUE(has(ictl_support::rejection([&] {
+                    build([](auto& h) {
+                      h.null_damping = 5;
+                      h.null_bound = 11.5;  // 12 N m joints carry up to 0.08 N m of gravity
+                    });
+                  }),
+                  "plus the null-space bound"));
+  EXPECT_EQ(ictl_support::rejection([&] {
+              build([](auto& h) {
+                h.null_damping = 5;
+                h.null_bound = 1;
+              });
+            }),
+            "accepted");
+}
+
+TEST(RedundantStiffness, TheRateLimitKeepsTheRateAndTheBound) {
+  // A 1 kHz loop on the Panda with the 1000 N m/s limit: the law asks for more at the start (a
+  // 5 cm step of the set point); the limited command never moves faster than 1 N m a tick, stays
+  // within T_i, and equals the law's once the limit lets go.
+  Law::Gains g;
+  g.K_P = Vec3(3000, 3000, 3000);
+  g.K_D = Vec3(80, 80, 80);
+  g.T = ictl::chains::panda_torque_limits();
+  g.null_damping = 5;
+  g.null_bound = 1;
+  const Law law(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)));
+  using Limited = ictl::RateLimited<Law>;
+  const Limited limited(law, ictl::chains::panda_torque_rate_limits(), 1e-3);
+  Vec7 q0;
+  q0 << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  const Vec3 target = panda().position(panda().workspace(q0)) + Vec3(0.05, 0.0, -0.03);
+  using Loop =
+      ictl::ClosedLoop<Panda, Limited, ictl::FreeSpace<double, 3>, ictl::SetPoint<double, 3>>;
+  const Loop loop(panda(), limited, {}, ictl::SetPoint<double, 3>(target));
+  ictl::SampledSettings set;
+  set.period = 1e-3;
+  set.substeps = 5;
+  set.duration = 2.0;
+  set.log_period = 1e-3;
+  // Start from gravity compensation, as a robot already holding its pose.
+  auto X0 = loop.initial_state(q0, Vec7::Zero());
+  X0.tail<7>() = panda().gravity(panda().workspace(q0));
+  Vec7 prev = X0.tail<7>();
+  double rate = 0, law_rate = 0, margin = INFINITY, gap_end = 0;
+  Vec7 prev_law = prev;  // the torque before the loop: the law's first command jumps from it
+  ictl::simulate_sampled(loop, X0, set, [&](const auto& k) {
+    rate = std::max(rate, (k.output.u - prev).cwiseAbs().maxCoeff() / 1e-3);
+    law_rate = std::max(law_rate, (k.output.u_law - prev_law).cwiseAbs().maxCoeff() / 1e-3);
+    margin = std::min(margin, (g.T - k.output.u.cwiseAbs()).minCoeff());
+    gap_end = (k.output.u - k.output.u_law).norm();
+    prev = k.output.u;
+    prev_law = k.output.u_law;
+  });
+  std::printf(
+      "rate-limited 1 kHz loop: largest |du/dt| = %.1f N m/s (the law's own %.1f), smallest "
+      "margin %.3g N m, final gap to the law %.3g\n",
+      rate, law_rate, margin, gap_end);
+  EXPECT_LE(rate, 1000 * (1 + 1e-9));
+  EXPECT_GT(law_rate, 1000.0);  // the limit was needed
+  EXPECT_GT(margin, 0.0);
+  EXPECT_LT(gap_end, 1e-9);
+}
+
+TEST(PandaFriction, ReproducesThePublishedValues) {
+  // Gaz et al. 2019 Table I, checked against ../shared/ARM7.md section 4 (copied here): tau_f at
+  // qd = +0.5 rad/s, and zero at rest.
+  const auto f = ictl::chains::panda_friction();
+  Vec7 expected;
+  expected << 0.213, 0.378, 0.387, 0.514, 0.364, 0.178, 0.274;
+  EXPECT_LT((f.smooth_torque(Vec7::Constant(0.5)) - expected).cwiseAbs().maxCoeff(), 0.6e-3);
+  EXPECT_LT(f.smooth_torque(Vec7::Zero()).cwiseAbs().maxCoeff(), 1e-15);
+  Vec7 plus, minus;
+  plus << 0.2455, 0.3852, 0.3938, 0.5752, 0.3738, 0.1785, 0.2773;
+  minus << -0.3006, -0.4871, -0.2469, -0.7042, -0.4653, -0.1245, -0.2876;
+  EXPECT_LT((f.smooth_torque(Vec7::Constant(50.0)) - plus).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((f.smooth_torque(Vec7::Constant(-50.0)) - minus).cwiseAbs().maxCoeff(), 1e-4);
+  // As the plant's friction, it slows a free joint: the forward dynamics subtract it.
+  const Panda p = panda().with_friction(f);
+  Vec7 q, qd;
+  q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  qd.setConstant(0.5);
+  const auto w = p.workspace(q);
+  const Vec7 tau = p.gravity(w) + p.coriolis(w, qd);
+  const Vec7 qdd = ictl::forward_dynamics(p, w, qd, tau, Vec3::Zero());
+  EXPECT_LT((p.inertia(w) * qdd + expected).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+}  // namespace
