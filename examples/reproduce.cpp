@@ -117,6 +117,30 @@ void record(Row& row, const Loop& loop, const Sig& sig, const Options& o) {
   }
 }
 
+// The largest |du_i/dt| between consecutive logged samples (1 ms apart), and at which joint.
+template <int N>
+struct TorqueRate {
+  Eigen::Matrix<double, N, 1> last = Eigen::Matrix<double, N, 1>::Zero();
+  double t_last = NAN, worst = 0;
+  int joint = 0;
+  void add(double t, const Eigen::Matrix<double, N, 1>& u) {
+    if (!std::isnan(t_last) && t > t_last) {
+      for (int i = 0; i < N; ++i) {
+        const double r = std::abs(u(i) - last(i)) / (t - t_last);
+        if (r > worst) {
+          worst = r;
+          joint = i + 1;
+        }
+      }
+    }
+    last = u;
+    t_last = t;
+  }
+  void print() const {
+    std::printf("  largest |du_i/dt| between 1 ms samples: %.4g N m/s (joint %d)\n", worst, joint);
+  }
+};
+
 // What the run was: integration or loop period, and the sensor model.
 std::string run_kind(double step, const Options& o) {
   char buf[256];
@@ -236,6 +260,7 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
 
   const double tail_start = s.duration - 1.0;  // summary window: the last second
   double xi_tail = 0, xt_tail = 0, u_peak1 = 0, u_peak2 = 0, tau_peak1 = 0, tau_peak2 = 0;
+  TorqueRate<2> rate;
   double fe_min = INFINITY, fe_max = 0, V0 = 0, Vend = 0;
   std::size_t contact = 0, rows = 0, faults = 0, damped = 0, indefinite = 0;
   ictl::Vector<double, 5> thd{};
@@ -257,6 +282,7 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
       V0 = V;
     }
     Vend = V;
+    rate.add(sig.t, sig.output.u);
     u_peak1 = std::max(u_peak1, std::abs(sig.output.u(0)));
     u_peak2 = std::max(u_peak2, std::abs(sig.output.u(1)));
     tau_peak1 = std::max(tau_peak1, std::abs(sig.tau(0)));
@@ -290,6 +316,7 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
   std::printf("  last 1 s: max |xi~| = %.3g m, max |x_d - x| = %.3g m\n", xi_tail, xt_tail);
   std::printf("  peak |u| = (%.4g, %.4g) N m, peak |tau| = (%.4g, %.4g) N m\n", u_peak1, u_peak2,
               tau_peak1, tau_peak2);
+  rate.print();
   std::printf("  final theta_k^ = (%.4f, %.4f) m [true 0.45, 0.45]\n", thk(0), thk(1));
   std::printf("  final theta_d^ = (%.4f, %.4f, %.4f, %.3f, %.4f)\n", thd(0), thd(1), thd(2), thd(3),
               thd(4));
@@ -360,6 +387,7 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
                   fe_end = Eigen::Vector3d::Zero();
   Eigen::Vector3d residual = Eigen::Vector3d::Zero();
   double margin = INFINITY, V_rise = 0, V_prev = NAN, fe_max = 0, qd_end = 0;
+  TorqueRate<3> rate;
   double moving_residual = NAN, moving_qd = NAN;
   std::size_t rows = 0, faults = 0;
   std::string design, accuracy_at_target, accuracy_at_end;
@@ -383,6 +411,7 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
           q_d ? ctrl.static_accuracy(*q_d).report() : std::string("x_d out of reach");
     }
     accuracy_at_end = ctrl.static_accuracy(sig.measurement.q).report();
+    rate.add(sig.t, sig.output.u);
     for (int i = 0; i < 3; ++i) {
       peak(i) = std::max(peak(i), std::abs(sig.output.u(i)));
       margin = std::min(margin, s.T(i) - std::abs(sig.output.u(i)));
@@ -416,6 +445,7 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
       "  peak |u| = (%.4g, %.4g, %.4g) against T = (%.4g, %.4g, %.4g): smallest margin %.4g, %s\n",
       peak(0), peak(1), peak(2), s.T(0), s.T(1), s.T(2), margin,
       margin > 0 ? "the actuators never saturate" : "THE ACTUATORS SATURATE");
+  rate.print();
   std::printf(
       "  final x - x_d = (%.4g, %.4g, %.4g) m, f_e = (%.4g, %.4g, %.4g) N (max |f_e| %.4g N)\n",
       xbar_end(0), xbar_end(1), xbar_end(2), fe_end(0), fe_end(1), fe_end(2), fe_max);

@@ -17,20 +17,26 @@
 // qdd is the filtered estimate alpha = [s/(lambda_a s + 1)] qd of [AI] Section 5 by default, or the
 // measured acceleration (the idealised loop of the stability proof).
 //
+// A redundant arm (n > m, beyond the paper): J^^-1 is the dynamically consistent inverse
+// J^# = M0^-1 J^T (J M0^-1 J^T)^-1 and an optional posture torque enters through
+// N^T = I - J^T J^#T (Options), which keeps the task-space closed loop (28a) of the proof:
+// J J^# = I and J M0^-1 N^T = 0 (docs/theory.md says what the proof then covers).
+//
 // d/dt(J^) qd is the total time derivative of the estimated task velocity J(q, theta_k^) qd at
 // fixed qd: (dJ/dq qd) qd at theta_k^ plus Y_k(q, qd) d/dt theta_k^ (J is linear in theta_k). Both
 // terms are needed for the closed loop (28a) of the proof, and the second is available without qdd
 // because (18) does not depend on it.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include <limits>
 #include <string>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/core/types.hpp"
@@ -162,6 +168,13 @@ struct AdaptiveImpedanceOptions {
       Vector<Scalar, R>::Constant(-std::numeric_limits<Scalar>::infinity());
   Vector<Scalar, R> theta_k_max =
       Vector<Scalar, R>::Constant(std::numeric_limits<Scalar>::infinity());
+  /// A redundant arm (n > m): J^-1 of (16) becomes the dynamically consistent inverse
+  /// J^# = M0^-1 J^T (J M0^-1 J^T)^-1, and the posture torque tau_n = -K_q (q - q_p) - D_q qd is
+  /// added through the null-space projector N^T = I - J^T J^#T, which gives it no task
+  /// acceleration (with M0^ for M). Off by default (zero gains); needs n > m.
+  Vector<Scalar, N> posture = Vector<Scalar, N>::Zero();            ///< q_p
+  Vector<Scalar, N> posture_stiffness = Vector<Scalar, N>::Zero();  ///< diagonal of K_q
+  Vector<Scalar, N> posture_damping = Vector<Scalar, N>::Zero();    ///< diagonal of D_q
   /// When M(q, theta_d^) is not positive definite (Output::inertia_estimate_positive is false):
   /// false, the law as written (the output reports it); true, delta_M of (25) is dropped for that
   /// evaluation, i.e. M^ is replaced by M0^, which validation keeps positive definite.
@@ -179,7 +192,7 @@ class AdaptiveImpedanceController {
   static constexpr int M = Model::kTaskDim;
   static constexpr int R = Model::kKinParams;
   static constexpr int P = Model::kDynParams;
-  static_assert(N == M, "the law inverts J^, so the task dimension must equal the joint count");
+  static_assert(N >= M, "a task of more coordinates than joints");
 
   using JointVector = Vector<Scalar, N>;
   using JointMatrix = Matrix<Scalar, N, N>;
@@ -321,8 +334,11 @@ class AdaptiveImpedanceController {
     const JointMatrix Mh = model_.inertia(ws, thd);
     out.inertia_estimate_positive = positive_definite(Mh);
     const bool drop_delta_M = options_.drop_indefinite_inertia & !out.inertia_estimate_positive;
-    out.u = M0 * inverse_times(Jh, TaskVector(a - Jhdot_qd), out.status) +
+    out.u = M0 * inverse_times(Jh, M0_inv, TaskVector(a - Jhdot_qd), out.status) +
             model_.coriolis(ws, m.qd, thd) + model_.gravity(ws, thd) + Jh.transpose() * m.fe;
+    if constexpr (N > M) {
+      out.u += posture_torque(Jh, M0_inv, m);
+    }
     if (!drop_delta_M) {
       out.u += (Mh - M0) * out.qdd_used;
     }
@@ -427,24 +443,39 @@ class AdaptiveImpedanceController {
 
   // J^-1 v, or below the conditioning threshold eps the damped least-squares solution
   // (J^T J + mu^2 I)^-1 J^T v with mu^2 = (1 - (c/eps)^2) (eps ||J||_F)^2, continuous at c = eps.
-  JointVector inverse_times(const JacobianType& J, const TaskVector& v,
+  // A redundant arm: the dynamically consistent J^# v = M0^-1 J^T (J M0^-1 J^T + mu^2 I)^-1 v,
+  // mu^2 as above on the scale of J M0^-1 J^T.
+  JointVector inverse_times(const JacobianType& J, const JointMatrix& M0_inv, const TaskVector& v,
                             ControlStatus& status) const {
     const Scalar F = J.squaredNorm();
     const Scalar c = conditioning(J, F);
     const Scalar eps = options_.singularity;
-    if (c >= eps) {
-      if constexpr (N == 2) {  // c >= eps bounds the conditioning: the adjugate is exact enough
-        const Scalar det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
-        return JointVector(J(1, 1) * v(0) - J(0, 1) * v(1), J(0, 0) * v(1) - J(1, 0) * v(0)) / det;
-      } else {
-        return J.partialPivLu().solve(v);
+    if constexpr (N > M) {
+      const Matrix<Scalar, N, M> MJt = M0_inv * J.transpose();
+      Matrix<Scalar, M, M> A = J * MJt;
+      if (!(c >= eps)) {
+        status = ControlStatus::singular_jacobian;
+        const Scalar ratio = c / eps;
+        A.diagonal().array() += (Scalar(1) - ratio * ratio) * eps * eps * A.trace() / Scalar(M);
       }
+      return MJt * A.ldlt().solve(v);
+    } else {
+      static_cast<void>(M0_inv);
+      if (c >= eps) {
+        if constexpr (N == 2) {  // c >= eps bounds the conditioning: the adjugate is exact enough
+          const Scalar det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
+          return JointVector(J(1, 1) * v(0) - J(0, 1) * v(1), J(0, 0) * v(1) - J(1, 0) * v(0)) /
+                 det;
+        } else {
+          return J.partialPivLu().solve(v);
+        }
+      }
+      status = ControlStatus::singular_jacobian;
+      const Scalar ratio = c / eps;
+      const Scalar mu2 = (Scalar(1) - ratio * ratio) * eps * eps * F;
+      const JointMatrix A = J.transpose() * J + mu2 * JointMatrix::Identity();
+      return A.ldlt().solve(J.transpose() * v);
     }
-    status = ControlStatus::singular_jacobian;
-    const Scalar ratio = c / eps;
-    const Scalar mu2 = (Scalar(1) - ratio * ratio) * eps * eps * F;
-    const JointMatrix A = J.transpose() * J + mu2 * JointMatrix::Identity();
-    return A.ldlt().solve(J.transpose() * v);
   }
 
   // Symmetric A positive definite: leading minors for 2 x 2, a Cholesky factorisation otherwise.
@@ -457,18 +488,31 @@ class AdaptiveImpedanceController {
     }
   }
 
+  // N^T tau_n with N^T = I - J^T (J M0^-1 J^T)^-1 J M0^-1: the posture torque, with no task
+  // acceleration under M0^ (damped like J^# near a singularity).
+  JointVector posture_torque(const JacobianType& J, const JointMatrix& M0_inv,
+                             const MeasurementType& m) const noexcept {
+    const JointVector tau = -options_.posture_stiffness.cwiseProduct(m.q - options_.posture) -
+                            options_.posture_damping.cwiseProduct(m.qd);
+    const Matrix<Scalar, N, M> MJt = M0_inv * J.transpose();
+    Matrix<Scalar, M, M> A = J * MJt;
+    A.diagonal().array() += Scalar(1e-12) * A.trace() + std::numeric_limits<Scalar>::min();
+    return tau - J.transpose() * A.ldlt().solve(MJt.transpose() * tau);
+  }
+
   // |det J| / ||J||_F^2 for 2 x 2 (sigma1 sigma2 / (sigma1^2 + sigma2^2)); sigma_min / sigma_max
-  // from the singular values otherwise.
+  // otherwise, from the eigenvalues of J J^T.
   static Scalar conditioning(const JacobianType& J, Scalar F) {
     if (!(F > 0)) {
       return Scalar(0);
     }
-    if constexpr (N == 2) {
+    if constexpr (N == 2 && M == 2) {
       return std::abs(J.determinant()) / F;
     } else {
-      const Eigen::JacobiSVD<JacobianType> svd(J);
-      const auto sv = svd.singularValues();
-      return sv(N - 1) / sv(0);
+      const Eigen::SelfAdjointEigenSolver<Matrix<Scalar, M, M>> eig(J * J.transpose(),
+                                                                    Eigen::EigenvaluesOnly);
+      const auto& l = eig.eigenvalues();  // ascending
+      return l(M - 1) > 0 ? std::sqrt(std::max(l(0), Scalar(0)) / l(M - 1)) : Scalar(0);
     }
   }
 
@@ -514,6 +558,15 @@ class AdaptiveImpedanceController {
     detail::require_positive(where, "bounds.fe", o.bounds.fe);
     if (!(o.singularity > 0 && o.singularity < Scalar(0.5))) {
       detail::fail(where, ": singularity = ", o.singularity, " must lie in (0, 0.5)");
+    }
+    detail::require_all_non_negative(where, "posture_stiffness", o.posture_stiffness);
+    detail::require_all_non_negative(where, "posture_damping", o.posture_damping);
+    detail::require_all_finite(where, "posture_stiffness", o.posture_stiffness);
+    detail::require_all_finite(where, "posture_damping", o.posture_damping);
+    detail::require_all_finite(where, "posture", o.posture);
+    if (N == M &&
+        ((o.posture_stiffness.array() > 0).any() || (o.posture_damping.array() > 0).any())) {
+      detail::fail(where, ": the posture term needs a redundant arm (n = ", N, " > m = ", M, ")");
     }
     check_box(where, "theta_d", o.theta_d_min, o.theta_d_max, theta_d0_);
     check_box(where, "theta_k", o.theta_k_min, o.theta_k_max, theta_k0_);

@@ -264,7 +264,7 @@ StiffnessEnvelope<Scalar, N, M> stiffness_envelope(
   if (!((split.array() < Scalar(1)).all())) {
     detail::fail(where, ": every split must be < 1 (M_P > 0)");
   }
-  if (!(epsilon > 0 && epsilon < 1)) {
+  if (!(epsilon > Scalar(0) && epsilon < Scalar(1))) {
     detail::fail(where, ": epsilon = ", epsilon, " must lie in (0, 1)");
   }
   detail::require_non_negative(where, "null_bound", null_bound);

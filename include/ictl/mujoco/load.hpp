@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -26,19 +27,24 @@ inline std::string name_of(const mjModel* m, mjtObj type, int id) {
   const char* n = mj_id2name(m, type, id);
   return n != nullptr ? std::string(n) : "#" + std::to_string(id);
 }
-inline Eigen::Matrix3d rotation(const mjtNum* q) {
+// Element i of MuJoCo's packed per-object arrays (quaternions: 4 numbers each, vectors: 3).
+inline Eigen::Matrix3d rotation(const mjtNum* a, int i) {
+  const mjtNum* q = a + 4 * static_cast<std::ptrdiff_t>(i);
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
-inline Eigen::Vector3d vector(const mjtNum* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+inline Eigen::Vector3d vector(const mjtNum* a, int i) {
+  const mjtNum* v = a + 3 * static_cast<std::ptrdiff_t>(i);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
 
 // Body b's own inertial data in its frame, shifted so that `origin` (in its frame) is the origin.
 inline ChainBody body_of(const mjModel* m, int b, const Eigen::Vector3d& origin) {
   ChainBody body;
   body.name = name_of(m, mjOBJ_BODY, b);
   body.mass = m->body_mass[b];
-  body.com = vector(m->body_ipos + 3 * b) - origin;
-  const Eigen::Matrix3d R = rotation(m->body_iquat + 4 * b);
-  body.inertia = R * vector(m->body_inertia + 3 * b).asDiagonal() * R.transpose();
+  body.com = vector(m->body_ipos, b) - origin;
+  const Eigen::Matrix3d R = rotation(m->body_iquat, b);
+  body.inertia = R * vector(m->body_inertia, b).asDiagonal() * R.transpose();
   return body;
 }
 
@@ -55,8 +61,8 @@ inline void weld_subtree(const std::string& where, const mjModel* m, int b, int 
                          "' branches off the chain at body '", name_of(m, mjOBJ_BODY, b),
                          "' and moves: a serial chain cannot represent it");
     }
-    const Eigen::Matrix3d Rc = R * rotation(m->body_quat + 4 * c);
-    const Eigen::Vector3d pc = R * vector(m->body_pos + 3 * c) + p;
+    const Eigen::Matrix3d Rc = R * rotation(m->body_quat, c);
+    const Eigen::Vector3d pc = R * vector(m->body_pos, c) + p;
     const ChainBody cb = body_of(m, c, Eigen::Vector3d::Zero());
     ictl::detail::validate_body(where, cb);
     into = ictl::detail::merge_bodies(into, cb, Rc, pc);
@@ -106,14 +112,14 @@ inline ChainDescription load_chain(const Model& model, const std::string& base,
       ictl::detail::fail(where, ": the base body '", base, "' moves (body '",
                          detail::name_of(m, mjOBJ_BODY, b), "' has a joint)");
     }
-    R_world = detail::rotation(m->body_quat + 4 * b) * R_world;
+    R_world = detail::rotation(m->body_quat, b) * R_world;
   }
   ChainDescription d;
   d.name = detail::name_of(m, mjOBJ_BODY, tip_body);
   if (m->names != nullptr && m->names[0] != '\0') {
     d.name = m->names;  // the model's name comes first in MuJoCo's name buffer
   }
-  d.gravity = R_world.transpose() * detail::vector(m->opt.gravity);
+  d.gravity = R_world.transpose() * detail::vector(m->opt.gravity, 0);
   Eigen::Vector3d parent_origin = Eigen::Vector3d::Zero();  // the parent's joint anchor
   for (std::size_t k = 0; k < path.size(); ++k) {
     const int b = path[k];
@@ -143,17 +149,17 @@ inline ChainDescription load_chain(const Model& model, const std::string& base,
                            "), stiffness (", m->jnt_stiffness[jid], ") or armature (",
                            m->dof_armature[dof], "), which the chain does not represent");
       }
-      anchor = detail::vector(m->jnt_pos + 3 * jid);
-      j.axis = detail::vector(m->jnt_axis + 3 * jid);
+      anchor = detail::vector(m->jnt_pos, jid);
+      j.axis = detail::vector(m->jnt_axis, jid);
       if (m->jnt_limited[jid]) {
-        j.lower = m->jnt_range[2 * jid];
-        j.upper = m->jnt_range[2 * jid + 1];
+        j.lower = m->jnt_range[2 * static_cast<std::ptrdiff_t>(jid)];
+        j.upper = m->jnt_range[2 * static_cast<std::ptrdiff_t>(jid) + 1];
       }
       j.viscous = m->dof_damping[dof];
       j.coulomb = m->dof_frictionloss[dof];
     }
-    j.rotation = detail::rotation(m->body_quat + 4 * b);
-    j.translation = detail::vector(m->body_pos + 3 * b) - parent_origin + j.rotation * anchor;
+    j.rotation = detail::rotation(m->body_quat, b);
+    j.translation = detail::vector(m->body_pos, b) - parent_origin + j.rotation * anchor;
     ChainBody cb = detail::body_of(m, b, anchor);
     ictl::detail::validate_body(where, cb);
     const int next = k + 1 < path.size() ? path[k + 1] : -1;
@@ -163,8 +169,8 @@ inline ChainDescription load_chain(const Model& model, const std::string& base,
     parent_origin = anchor;
   }
   if (site >= 0) {
-    d.tool = detail::vector(m->site_pos + 3 * site) - parent_origin +
-             detail::rotation(m->site_quat + 4 * site) * tool;
+    d.tool = detail::vector(m->site_pos, site) - parent_origin +
+             detail::rotation(m->site_quat, site) * tool;
   } else {
     d.tool = tool - parent_origin;
   }
