@@ -60,3 +60,17 @@ if(ICTL_BUILD_TESTS)
     set_tests_properties(tune_panda PROPERTIES PASS_REGULAR_EXPRESSION "guaranteed margin")
   endif()
 endif()
+
+# The Franka Panda scenarios (URDF through ictl::urdf; on MuJoCo too when it is there). Left out of
+# sanitizer builds like ictl_reproduce_mujoco: its claims are tested in tests/test_panda_scenarios.
+if(TARGET ictl_urdf AND NOT ICTL_SANITIZE)
+  add_executable(ictl_reproduce_panda reproduce_panda.cpp)
+  target_link_libraries(ictl_reproduce_panda PRIVATE ictl::urdf ictl_warnings)
+  target_compile_definitions(ictl_reproduce_panda PRIVATE
+                             ICTL_URDF_DIR="${PROJECT_SOURCE_DIR}/models/urdf"
+                             ICTL_MJCF_DIR="${PROJECT_SOURCE_DIR}/models/mjcf")
+  if(TARGET ictl_mujoco)
+    target_link_libraries(ictl_reproduce_panda PRIVATE ictl::mujoco)
+    target_compile_definitions(ictl_reproduce_panda PRIVATE ICTL_HAVE_MUJOCO)
+  endif()
+endif()

@@ -77,4 +77,24 @@ if [[ -f "$results/stiffness_t1_scara_mujoco.csv" ]]; then
   fig stiffness_fig06_mujoco.png stiffness_torques.gp $m "Test 1, SCARA on MuJoCo" N
 fi
 
+# The Franka Panda (ictl_reproduce_panda): each run in the continuous law, at 1 kHz and on MuJoCo.
+for v in "" _1khz _mujoco; do
+  where=""
+  case "$v" in _1khz) where=", 1 kHz loop";; _mujoco) where=", 1 kHz loop on MuJoCo";; esac
+  if [[ -f "$results/panda_stiffness_press$v.csv" ]]; then
+    fig panda_stiffness_press$v.png panda_stiffness.gp panda_stiffness_press$v.csv \
+        "Panda, [SS] law: settle on the table and press$where" 0.05
+  fi
+  if [[ -f "$results/panda_stiffness_slide$v.csv" ]]; then
+    fig panda_stiffness_slide$v.png panda_stiffness.gp panda_stiffness_slide$v.csv \
+        "Panda, [SS] law: slide 20 cm on the table and back$where" 0.05
+  fi
+  if [[ -f "$results/panda_impedance_tool$v.csv" ]]; then
+    # link 7 to flange 0.107 m; the tool 0.1 m; link 7 with tool and payload 2.0355 kg
+    fig panda_impedance_tool$v.png panda_impedance.gp panda_impedance_tool$v.csv \
+        "Panda, [AI] law, tool and payload unknown: a circle, then against a wall$where" \
+        0.107 0.1 2.035522
+  fi
+done
+
 echo "figures in $figures"

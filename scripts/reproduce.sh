@@ -2,10 +2,12 @@
 # Regenerates every paper result: installs what is missing, builds in Release, runs all scenarios,
 # writes results/<scenario>.csv and results/figures/*.png at the repository root, prints a summary.
 # Extra arguments go to ictl_reproduce (e.g. --clip, --step 1e-5, a scenario name). With MuJoCo
-# installed (it is, from Debian, unless the install fails), the runs on MuJoCo are added.
+# installed (it is, from Debian, unless the install fails), the runs on MuJoCo are added; with
+# urdfdom, the Franka Panda scenarios (ictl_reproduce_panda).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev gnuplot-nox libmujoco-dev libqhull-dev
+"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev gnuplot-nox libmujoco-dev libqhull-dev \
+  liburdfdom-dev
 build="$root/build/release"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DICTL_BUILD_TESTS=OFF \
   -DICTL_BUILD_BENCHMARKS=OFF >/dev/null
@@ -16,6 +18,11 @@ echo
 if cmake --build "$build" -j2 --target ictl_reproduce_mujoco >/dev/null 2>&1; then
   echo
   "$build/examples/ictl_reproduce_mujoco" --out "$root/results"
+fi
+# The Franka Panda scenarios (ictl::urdf from Debian's liburdfdom-dev; the target exists only then).
+if cmake --build "$build" -j2 --target ictl_reproduce_panda >/dev/null 2>&1; then
+  echo
+  "$build/examples/ictl_reproduce_panda" --out "$root/results"
 fi
 echo
 "$root/scripts/render_figures.sh" "$root/results"

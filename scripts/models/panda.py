@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Writes models/urdf/panda.urdf and models/mjcf/panda.xml for the Franka Emika Panda from published
-numbers (no model file is copied from anywhere):
+numbers (no model file is copied from anywhere), and panda_tool.urdf / panda_tool.xml: the same arm
+holding a tool with a payload (the plant of the panda_* scenarios, whose controllers know neither):
 
 - kinematics (modified DH, flange) and joint limits: Franka's documentation, control_parameters.rst
   and control-parameters-joint-panda.csv of the frankaemika/docs repository (Apache-2.0); the URDF
@@ -61,6 +62,17 @@ LINKS = [
 LINK0 = (0.629769, (-0.041018, -0.00014, 0.049974),
          (0.00315, 0.00388, 0.004285, 8.2904e-7, 0.00015, 8.2299e-6))
 
+# The tool of panda_tool.*: a rod along the flange's z axis (0.3 kg, 0.1 m, 1 cm radius) carrying a
+# 1 kg payload (a 3 cm sphere) 7 cm from the flange; the tool point is the rod's tip. Chosen values.
+TOOL_LENGTH = 0.1
+TOOL_ROD = (0.3, (0, 0, 0.05), (0.3 * (3 * 0.01**2 + 0.1**2) / 12,
+                                0.3 * (3 * 0.01**2 + 0.1**2) / 12, 0.3 * 0.01**2 / 2, 0, 0, 0))
+PAYLOAD_AT = 0.07
+PAYLOAD = (1.0, (0, 0, 0), (0.4 * 0.03**2, 0.4 * 0.03**2, 0.4 * 0.03**2, 0, 0, 0))
+
+TOOL_NOTE = (f"holding a tool: a {TOOL_LENGTH} m rod of {TOOL_ROD[0]} kg on the flange, a "
+             f"{PAYLOAD[0]} kg payload {PAYLOAD_AT} m out, the tool point (panda_tool_tip) at its tip")
+
 SOURCES = """Kinematics and limits: Franka's documentation (frankaemika/docs, control_parameters.rst,
      control-parameters-joint-panda.csv, Apache-2.0); joint origins as franka_ros franka_description
      (franka_arm.xacro, Apache-2.0). Inertials of links 1-7: Gaz, Cognetti, Oliva, Robuffo Giordano,
@@ -109,9 +121,10 @@ def principal(I):
     return lam, quat_from_matrix(V)
 
 
-def urdf():
+def urdf(tool=False):
+    what = TOOL_NOTE if tool else "(arm only, no hand)"
     out = ['<?xml version="1.0"?>',
-           "<!-- The Franka Emika Panda (arm only, no hand), for ictl.",
+           f"<!-- The Franka Emika Panda {what}, for ictl.",
            "     " + SOURCES + " -->",
            '<robot name="panda">']
 
@@ -144,12 +157,27 @@ def urdf():
     out.append('    <child link="panda_link8"/>')
     out.append(f'    <origin xyz="{vec(FLANGE)}" rpy="0 0 0"/>')
     out.append("  </joint>")
+    if tool:
+        link("panda_tool", TOOL_ROD)
+        link("panda_payload", PAYLOAD)
+        out.append('  <link name="panda_tool_tip"/>')
+        for name, parent, child, z in [("panda_tool_joint", "panda_link8", "panda_tool", 0),
+                                       ("panda_payload_joint", "panda_tool", "panda_payload",
+                                        PAYLOAD_AT),
+                                       ("panda_tool_tip_joint", "panda_payload", "panda_tool_tip",
+                                        TOOL_LENGTH - PAYLOAD_AT)]:
+            out.append(f'  <joint name="{name}" type="fixed">')
+            out.append(f'    <parent link="{parent}"/>')
+            out.append(f'    <child link="{child}"/>')
+            out.append(f'    <origin xyz="{vec((0, 0, z))}" rpy="0 0 0"/>')
+            out.append("  </joint>")
     out.append("</robot>")
     return "\n".join(out) + "\n"
 
 
-def mjcf():
-    out = ["<!-- The Franka Emika Panda (arm only, no hand), for ictl.",
+def mjcf(tool=False):
+    what = TOOL_NOTE if tool else "(arm only, no hand)"
+    out = [f"<!-- The Franka Emika Panda {what}, for ictl.",
            "     " + SOURCES,
            "     Inertias as principal axes (quat + diaginertia): MuJoCo's conversion of a full tensor",
            "     is off by ~5e-9. No joint damping or armature: friction is a plant option of ictl. -->",
@@ -174,6 +202,17 @@ def mjcf():
         out.append(f'{indent}<inertial pos="{vec(c)}" quat="{vec(qi)}" mass="{g(m)}" '
                    f'diaginertia="{vec(lam)}"/>')
     out.append(f'{indent}<site name="flange" pos="{vec(FLANGE)}"/>')
+    if tool:
+        def body(name, pos, data, inner):
+            m, c, I = data
+            lam, qi = principal(I)
+            return ([f'{indent}<body name="{name}" pos="{vec(pos)}">',
+                     f'{indent}  <inertial pos="{vec(c)}" quat="{vec(qi)}" mass="{g(m)}" '
+                     f'diaginertia="{vec(lam)}"/>'] + ["  " + x for x in inner] +
+                    [f"{indent}</body>"])
+        tip = [f'{indent}<site name="tool_tip" pos="{vec((0, 0, TOOL_LENGTH - PAYLOAD_AT))}"/>']
+        payload = body("panda_payload", (0, 0, PAYLOAD_AT), PAYLOAD, tip)
+        out += body("panda_tool", FLANGE, TOOL_ROD, payload)
     for k in range(len(JOINTS)):
         indent = indent[:-2]
         out.append(f"{indent}</body>")
@@ -188,4 +227,7 @@ if __name__ == "__main__":
     (root / "models/urdf").mkdir(parents=True, exist_ok=True)
     (root / "models/urdf/panda.urdf").write_text(urdf())
     (root / "models/mjcf/panda.xml").write_text(mjcf())
-    print("wrote models/urdf/panda.urdf, models/mjcf/panda.xml")
+    (root / "models/urdf/panda_tool.urdf").write_text(urdf(tool=True))
+    (root / "models/mjcf/panda_tool.xml").write_text(mjcf(tool=True))
+    print("wrote models/urdf/panda.urdf, models/mjcf/panda.xml, models/urdf/panda_tool.urdf, "
+          "models/mjcf/panda_tool.xml")

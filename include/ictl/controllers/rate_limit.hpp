@@ -45,21 +45,29 @@ class RateLimited {
   /// \param controller the law
   /// \param max_rate   r_i > 0 [N m/s or N/s]
   /// \param period     the loop period dt [s] the limit is applied at
-  RateLimited(const Controller& controller, const JointVector& max_rate, Scalar period)
-      : inner_(controller), rate_(max_rate), period_(period), step_(max_rate * period) {
+  /// \param u_before   the command before the first tick, when initial_state is not told (e.g.
+  ///                   the gravity torque of a robot already holding its start pose)
+  RateLimited(const Controller& controller, const JointVector& max_rate, Scalar period,
+              const JointVector& u_before = JointVector::Zero())
+      : inner_(controller),
+        rate_(max_rate),
+        period_(period),
+        step_(max_rate * period),
+        u_before_(u_before) {
     constexpr const char* where = "ictl::RateLimited";
     detail::require_positive_diagonal(where, "max_rate", max_rate);
     detail::require_positive(where, "period", period);
+    detail::require_all_finite(where, "u_before", u_before);
   }
 
   const Controller& controller() const { return inner_; }
   const JointVector& max_rate() const { return rate_; }
   Scalar period() const { return period_; }
 
-  /// The law's initial state and the command before the first tick (zero unless given: the limit
-  /// then ramps the first command up at the limited rate).
-  State initial_state(const MeasurementType& m,
-                      const JointVector& u_before = JointVector::Zero()) const {
+  /// The law's initial state and the command before the first tick (the constructor's u_before,
+  /// zero unless given: the limit then ramps the first command up at the limited rate).
+  State initial_state(const MeasurementType& m) const { return initial_state(m, u_before_); }
+  State initial_state(const MeasurementType& m, const JointVector& u_before) const {
     State s;
     s.template head<NC>() = inner_.initial_state(m);
     s.template tail<N>() = u_before;
@@ -105,6 +113,7 @@ class RateLimited {
   JointVector rate_;
   Scalar period_;
   JointVector step_;  // r dt
+  JointVector u_before_;
 };
 
 }  // namespace ictl

@@ -2,8 +2,9 @@
 // libmujoco-dev; link mujoco::mujoco). Each control period the adapter reads the joint state from
 // mjData and the end effector from a site, evaluates the library's environment model at it (so the
 // contact is the same law as in the built-in simulator), runs the controller's fixed-period step,
-// and applies tau - J^T f_e through qfrc_applied, held over the period while MuJoCo integrates
-// (mj_step with the model's integrator, RK4 in the shipped models).
+// and applies tau - J^T f_e through qfrc_applied while MuJoCo integrates (mj_step with the model's
+// integrator, RK4 in the shipped models): tau held over the period, f_e (and a plant friction
+// given to set_friction) re-evaluated before every MuJoCo step.
 #pragma once
 
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "ictl/controllers/fixed_period.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
+#include "ictl/models/friction.hpp"
 #include "ictl/sim/measurement_model.hpp"
 #include "ictl/sim/sample.hpp"
 #include "ictl/sim/simulate.hpp"
@@ -137,15 +139,39 @@ class Plant {
     J = P_ * jw.leftCols<N>();
   }
 
+  /// A plant friction of the library's (e.g. chains::panda_friction(), Gaz et al.'s model) as a
+  /// joint torque: its viscous and smooth parts, evaluated at the velocity before every MuJoCo
+  /// step (explicit in time: stable while the step is below 2 I / (d tau_f / d qd), about 7 ms on
+  /// the Panda's last joint against MuJoCo's 0.1 ms). Coulomb levels are MuJoCo's
+  /// own (frictionloss in the MJCF) and rejected here.
+  void set_friction(const JointFriction<double, N>& friction) {
+    if (friction.has_coulomb()) {
+      detail::fail(
+          "ictl::mujoco::Plant::set_friction: Coulomb levels belong in the MJCF "
+          "(frictionloss), not here");
+    }
+    friction_ = friction;
+    has_friction_ = true;
+  }
+
   /// The torque tau plus the contact torque -J^T f_e, held until the next call.
   void apply(const JointVector& tau, const Jacobian& J, const TaskVector& fe) const {
-    const JointVector generalized = tau - J.transpose() * fe;
+    applied_ = tau - J.transpose() * fe;
     for (int i = 0; i < N; ++i) {
-      model_.data()->qfrc_applied[i] = generalized(i);
+      model_.data()->qfrc_applied[i] = applied_(i);
     }
   }
 
-  void advance() const { mj_step(model_.model(), model_.data()); }
+  void advance() const {
+    if (has_friction_) {
+      const JointVector v = qd();
+      const JointVector f = friction_.viscous().cwiseProduct(v) + friction_.smooth_torque(v);
+      for (int i = 0; i < N; ++i) {
+        model_.data()->qfrc_applied[i] = applied_(i) - f(i);
+      }
+    }
+    mj_step(model_.model(), model_.data());
+  }
   /// Recomputes the kinematics (site positions, Jacobians) of the current state.
   void refresh() const { mj_forward(model_.model(), model_.data()); }
   double timestep() const { return model_.timestep(); }
@@ -170,6 +196,9 @@ class Plant {
   const Model& model_;
   Matrix<double, M, 3> P_;
   int site_ = -1;
+  JointFriction<double, N> friction_;
+  bool has_friction_ = false;
+  mutable JointVector applied_ = JointVector::Zero();
 };
 
 struct RunSettings {
@@ -233,11 +262,18 @@ void run(const Plant<N, M>& plant, const Controller& controller, const Environme
     if (k == grid.steps) {
       break;
     }
-    plant.apply(tau, J, m.fe);  // the true contact force acts on the plant
+    // The true contact force acts on the plant, evaluated at every MuJoCo step (a stiff surface
+    // sampled only at the control period would ring differently from the built-in plant's).
+    Vector<double, M> fe = m.fe;
     for (int j = 0; j < s.steps_per_tick; ++j) {
+      plant.apply(tau, J, fe);
       plant.advance();
+      plant.refresh();  // kinematics of the new state
+      if (j + 1 < s.steps_per_tick) {
+        plant.kinematics(x, J);
+        fe = environment.force(x, J * plant.qd());
+      }
     }
-    plant.refresh();  // kinematics of the new state
     measure();
   }
 }

@@ -1,0 +1,335 @@
+// Scenarios on the Franka Emika Panda (beyond the papers; docs/reproduction.md): both laws on a
+// 7-DOF arm holding a tool with a payload, with the Panda's torque limits (87/12 N m) clipped in
+// the plant, its identified friction (Gaz et al. 2019) and its 1000 N m/s torque-rate limit.
+//
+// The arm comes in as data (a ChainDescription, e.g. from models/urdf/panda.urdf through
+// ictl::urdf), so these headers stay free of any parser: the plant is the arm with its tool
+// (panda_tool.urdf, the tool point at the tool's tip); the stiffness law knows that model (its
+// gravity compensation is exact, as [SS] assumes); the adaptive law knows only the bare arm and a
+// guess of the tool length, and adapts the tool length and all 70 inertial parameters.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "ictl/controllers/adaptive_impedance.hpp"
+#include "ictl/controllers/potentials.hpp"
+#include "ictl/controllers/rate_limit.hpp"
+#include "ictl/controllers/saturating_stiffness.hpp"
+#include "ictl/controllers/stiffness_design.hpp"
+#include "ictl/environment/plane.hpp"
+#include "ictl/models/chain/chain.hpp"
+#include "ictl/models/chain/panda.hpp"
+#include "ictl/saturation/functions.hpp"
+#include "ictl/sim/closed_loop.hpp"
+#include "ictl/sim/sampled.hpp"
+#include "ictl/sim/simulate.hpp"
+#include "ictl/trajectories/waypoints.hpp"
+
+namespace ictl::scenarios {
+
+/// The Panda as a chain whose one kinematic parameter is the tool point's offset along the flange
+/// axis (z of link 7's frame): the same type for the plant and both laws.
+using PandaChain = ChainModel<double, 7, 3, 1>;
+
+/// The arm without a tool (panda.urdf, panda_link0 to panda_link8) and with it (panda_tool.urdf,
+/// panda_link0 to panda_tool_tip).
+struct PandaModels {
+  ChainDescription arm;
+  ChainDescription with_tool;
+};
+
+namespace detail {
+
+inline PandaChain panda_chain(const ChainDescription& d) {
+  return PandaChain(d, Eigen::Matrix3d::Identity(),
+                    {UncertainTranslation{"tool", Eigen::Vector3d::UnitZ()}});
+}
+
+}  // namespace detail
+
+/// The plant: the arm with its tool and payload, and the Panda's identified friction.
+inline PandaChain panda_plant(const PandaModels& m) {
+  return detail::panda_chain(m.with_tool).with_friction(chains::panda_friction());
+}
+
+/// Franka's "ready" pose [rad].
+inline Vector<double, 7> panda_ready() {
+  Vector<double, 7> q;
+  q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  return q;
+}
+
+// --- [SS] on the Panda
+// ----------------------------------------------------------------------------
+
+struct PandaStiffnessScenario {
+  using Vec3 = Eigen::Vector3d;
+  std::string name;
+  Vector<double, 7> q0 = panda_ready();
+
+  /// A horizontal table `drop` below the tool point at q0, of stiffness k_e; x_d `depth` below
+  /// its surface (so the law presses), then (slide) moved by `slide` and back.
+  double drop = 0.05, depth = 0.01, k_e = 1e4;
+  Vec3 slide = Vec3::Zero();
+  double settle = 3.0, slide_time = 4.0, hold = 3.0;
+
+  /// The design: the torque envelope of (22) for these weights and split (stiffness_envelope),
+  /// with the null-space damping bounded by null_bound.
+  Vec3 weights = Vec3(1, 1, 1);
+  double split = 0.3, epsilon = 0.01;
+  Vec3 K_P = Vec3::Constant(1000), K_D = Vec3::Constant(60);
+  double null_damping = 2.0, null_bound = 1.0;
+
+  double duration = 0.0;
+  double step = 1e-4;  ///< plant RK4 step [s]
+
+  bool sliding() const { return slide.norm() > 0; }
+};
+
+/// Settle onto the table from 5 cm above and press 1 cm into it (the law's x_d).
+inline PandaStiffnessScenario panda_stiffness_press() {
+  PandaStiffnessScenario s;
+  s.name = "panda_stiffness_press";
+  s.duration = s.settle + s.hold;
+  return s;
+}
+
+/// The same, then x_d slides 20 cm along y on the table and back, in contact, and is held.
+inline PandaStiffnessScenario panda_stiffness_slide() {
+  PandaStiffnessScenario s;
+  s.name = "panda_stiffness_slide";
+  s.slide = Eigen::Vector3d(0, 0.2, 0);
+  s.duration = s.settle + 2 * s.slide_time + s.hold;
+  return s;
+}
+
+/// Everything a run of scenario s needs, built from the models: the plant, the law (with its
+/// design from the envelope), the table and the reference.
+struct PandaStiffnessSetup {
+  using Sat = LinearTanhSaturation<double>;
+  using SatD = HardSaturation<double>;
+  using Law = SaturatingStiffnessController<PandaChain, Sat, SatD>;
+  using Path = PiecewiseLinearPath<double, 3>;
+
+  PandaChain plant;
+  StiffnessEnvelope<double, 7, 3> envelope;
+  Law law;
+  PlaneSurface<double, 3> table;
+  Path path;
+  Eigen::Vector3d x_press;
+
+  static PandaStiffnessSetup make(const PandaStiffnessScenario& s, const PandaModels& m) {
+    const PandaChain plant = panda_plant(m);
+    const Vector<double, 7> T = chains::panda_torque_limits();
+    const auto env = stiffness_envelope<double, 7, 3>(
+        T, plant.gravity_bound(), plant.jacobian_bound(), StiffnessForm::sp_sd, s.weights,
+        Eigen::Vector3d::Constant(s.split), s.epsilon, s.null_bound);
+    typename Law::Gains g;
+    g.K_P = s.K_P;
+    g.K_D = s.K_D;
+    g.T = T;
+    g.null_damping = s.null_damping;
+    g.null_bound = s.null_bound;
+    const Eigen::Vector3d& P = env.M_P;  // L_P = 0.9 M_P, as [SS] (34)
+    const std::array<Sat, 3> sp = {Sat(0.9 * P(0), P(0)), Sat(0.9 * P(1), P(1)),
+                                   Sat(0.9 * P(2), P(2))};
+    const std::array<SatD, 3> sd = {SatD(env.M_D(0)), SatD(env.M_D(1)), SatD(env.M_D(2))};
+    const Eigen::Vector3d x0 = plant.position(plant.workspace(s.q0));
+    const Eigen::Vector3d surface = x0 - Eigen::Vector3d(0, 0, s.drop);
+    const Eigen::Vector3d press = surface - Eigen::Vector3d(0, 0, s.depth);
+    std::vector<Eigen::Vector3d> points = {press};
+    std::vector<double> times = {s.settle};
+    if (s.sliding()) {
+      times = {s.settle, s.slide_time, s.slide_time};
+      points = {press, press + s.slide, press};
+    }
+    return PandaStiffnessSetup{plant,
+                               env,
+                               Law(plant, g, sp, sd),
+                               PlaneSurface<double, 3>(surface, Eigen::Vector3d::UnitZ(), s.k_e),
+                               Path(press, points, times),
+                               press};
+  }
+};
+
+// --- [AI] on the Panda
+// ----------------------------------------------------------------------------
+
+/// A horizontal circle of radius r through the start point, whose centre moves by `shift` with a
+/// cosine ramp from t_shift to t_shift + ramp (towards a wall, so the circle then presses on it).
+struct ShiftingCircle {
+  using Vec3 = Eigen::Vector3d;
+  Vec3 start = Vec3::Zero();
+  double radius = 0.1, omega = 1.0;
+  Vec3 shift = Vec3::Zero();
+  double t_shift = 0.0, ramp = 1.0;
+
+  TaskReference<double, 3> at(double t) const {
+    const double c = std::cos(omega * t), s = std::sin(omega * t);
+    const Vec3 centre = start - radius * Vec3::UnitX();
+    TaskReference<double, 3> r;
+    r.x = centre + radius * Vec3(c, s, 0);
+    r.xd = radius * omega * Vec3(-s, c, 0);
+    r.xdd = -radius * omega * omega * Vec3(c, s, 0);
+    const double tau = std::min(std::max((t - t_shift) / ramp, 0.0), 1.0);
+    if (tau > 0) {
+      const double w = M_PI / ramp;
+      r.x += 0.5 * (1 - std::cos(M_PI * tau)) * shift;
+      if (tau < 1) {
+        r.xd += 0.5 * w * std::sin(M_PI * tau) * shift;
+        r.xdd += 0.5 * w * w * std::cos(M_PI * tau) * shift;
+      }
+    }
+    return r;
+  }
+};
+
+struct PandaImpedanceScenario {
+  std::string name = "panda_impedance_tool";
+  Vector<double, 7> q0 = panda_ready();
+  /// What the law is told of the tool: its length guessed 30 % short (the true one is the
+  /// plant's); the inertial parameters are the bare arm's (the tool and payload unknown).
+  double tool_guess = 0.07;
+  /// The circle (radius 10 cm, 5 s a turn) in free space for three turns, then shifted 8 cm
+  /// towards a wall 5 cm beyond it, so the last 3 cm of each turn press on the wall.
+  double radius = 0.1, omega = 2 * M_PI / 5;
+  double t_shift = 15.0, ramp = 2.0, shift = 0.08, wall_gap = 0.05, k_e = 5000;
+  double duration = 30.0;
+  double step = 1e-4;
+  /// Gains: an impedance of M_d, B_d, K_d, the PD potential's K_P, and adaptation rates.
+  double M_d = 2, B_d = 60, K_d = 150, K_D = 400, K_P = 3000;
+  double Gamma_k = 0.1, Lambda_k = 250, lambda = 10, lambda_a = 1.0 / 60;
+  /// Gamma_d = gamma diag(sigma^2): each inertial parameter adapts in proportion to how uncertain
+  /// it is, sigma the prior of its error. Links 1-6 (identified by Gaz et al.): 10 % of the mass,
+  /// mass x 1 cm for the first moments, mass x (3 cm)^2 for the inertias; link 7 with the unknown
+  /// tool and payload: sigma_m = 1.5 kg, 1.5 kg x 15 cm, 1.5 kg x (15 cm)^2. The estimates are
+  /// held within 3 sigma of the bare arm's values (masses >= half the link's).
+  double gamma = 16, payload_mass = 1.5, payload_reach = 0.15;
+  /// The null-space posture term towards q0.
+  double posture_stiffness = 10, posture_damping = 3;
+};
+
+struct PandaImpedanceSetup {
+  using Law = AdaptiveImpedanceController<PandaChain>;
+  PandaChain plant;
+  PandaChain model;  ///< what the law knows: the bare arm
+  Law law;
+  PlaneSurface<double, 3> wall;
+  ShiftingCircle circle;
+
+  static PandaImpedanceSetup make(const PandaImpedanceScenario& s, const PandaModels& m) {
+    const PandaChain plant = panda_plant(m);
+    const PandaChain model = detail::panda_chain(m.arm);
+    typename Law::Gains g;
+    g.M_d.setConstant(s.M_d);
+    g.B_d.setConstant(s.B_d);
+    g.K_d.setConstant(s.K_d);
+    g.K_D.setConstant(s.K_D);
+    const PandaChain::DynParams th = model.dynamic_parameters();
+    PandaChain::DynParams sigma;
+    for (int k = 0; k < 7; ++k) {
+      const double m0 = th(10 * k), r = s.payload_reach, mp = s.payload_mass;
+      const bool payload = k == 6;
+      const double sm = payload ? mp : 0.1 * m0;
+      const double sc = payload ? mp * r : 0.01 * m0;
+      const double si = payload ? mp * r * r : 0.03 * 0.03 * m0;
+      sigma.segment<10>(10 * k) << sm, Eigen::Vector3d::Constant(sc),
+          Vector<double, 6>::Constant(si);
+    }
+    g.Gamma_d = s.gamma * sigma.cwiseAbs2();
+    g.Gamma_k.setConstant(s.Gamma_k);
+    g.Lambda_k.setConstant(s.Lambda_k);
+    g.lambda = s.lambda;
+    g.lambda_a = s.lambda_a;
+    typename Law::Options o;
+    o.posture = s.q0;
+    o.posture_stiffness.setConstant(s.posture_stiffness);
+    o.posture_damping.setConstant(s.posture_damping);
+    o.torque_limit = chains::panda_torque_limits();
+    // Parameter projection: within 3 sigma of the bare arm, masses at least half the link's; the
+    // tool offset in [0, 0.5] m.
+    o.theta_d_min = th - 3 * sigma;
+    o.theta_d_max = th + 3 * sigma;
+    for (int k = 0; k < 7; ++k) {
+      o.theta_d_min(10 * k) = std::max(o.theta_d_min(10 * k), 0.5 * th(10 * k));
+    }
+    o.theta_k_min.setConstant(model.kinematic_parameters()(0));
+    o.theta_k_max.setConstant(model.kinematic_parameters()(0) + 0.5);
+    const PandaChain::KinParams theta_k0 =
+        model.kinematic_parameters() + PandaChain::KinParams::Constant(s.tool_guess);
+    const Eigen::Vector3d x0 = plant.position(plant.workspace(s.q0));
+    ShiftingCircle c;
+    c.start = x0;
+    c.radius = s.radius;
+    c.omega = s.omega;
+    c.shift = Eigen::Vector3d(s.shift, 0, 0);
+    c.t_shift = s.t_shift;
+    c.ramp = s.ramp;
+    const PlaneSurface<double, 3> wall(x0 + Eigen::Vector3d(s.wall_gap, 0, 0),
+                                       -Eigen::Vector3d::UnitX(), s.k_e);
+    return PandaImpedanceSetup{plant, model,
+                               Law(model, PdPotential<double, 3>(Eigen::Vector3d::Constant(s.K_P)),
+                                   g, th, theta_k0, AccelerationSource::filtered, o),
+                               wall, c};
+  }
+};
+
+// --- Running them
+// ---------------------------------------------------------------------------------
+
+/// The law of a 1 kHz run: under the Panda's torque-rate limit, starting from the gravity torque
+/// at q0 (a robot already holding its pose).
+template <class Law>
+RateLimited<Law> panda_rate_limited(const Law& law, const PandaChain& plant,
+                                    const Vector<double, 7>& q0) {
+  return RateLimited<Law>(law, chains::panda_torque_rate_limits(), 1e-3,
+                          plant.gravity(plant.workspace(q0)));
+}
+
+enum class PandaLoop {
+  continuous,  ///< the law in continuous time, RK4 at 1e-4 s (no rate limit: it needs ticks)
+  sampled      ///< a 1 kHz loop, zero-order hold, the plant RK4 at 1e-4 s, the rate limit on
+};
+
+/// Runs `law` on `plant` from rest at q0 for `duration`, the torque limits clipped in the plant,
+/// calling observe(controller, signals) every 1 ms (the controller is the rate-limited one in a
+/// sampled run; signals a ClosedLoop::Signals or an ictl::Sample, whose fields are named alike).
+template <class Law, class Env, class Traj, class Observe>
+void run_panda(PandaLoop kind, const PandaChain& plant, const Law& law, const Env& env,
+               const Traj& traj, const Vector<double, 7>& q0, double duration, Observe&& observe) {
+  const Vector<double, 7> T = chains::panda_torque_limits();
+  auto go = [&](const auto& controller, auto&& simulate_loop) {
+    using C = std::decay_t<decltype(controller)>;
+    using Loop = ClosedLoop<PandaChain, C, Env, Traj>;
+    typename Loop::Options lo;
+    lo.torque_limit = T;
+    const Loop loop(plant, controller, env, traj, lo);
+    simulate_loop(loop, loop.initial_state(q0, Vector<double, 7>::Zero()));
+  };
+  if (kind == PandaLoop::continuous) {
+    go(law, [&](const auto& loop, const auto& X0) {
+      using State = std::decay_t<decltype(X0)>;
+      SimulationSettings set;
+      set.step = 1e-4;
+      set.duration = duration;
+      simulate(loop, X0, set,
+               [&](double t, const State& X) { observe(loop.controller(), loop.signals(t, X)); });
+    });
+  } else {
+    go(panda_rate_limited(law, plant, q0), [&](const auto& loop, const auto& X0) {
+      SampledSettings ss;
+      ss.period = 1e-3;
+      ss.substeps = 10;
+      ss.duration = duration;
+      simulate_sampled(loop, X0, ss,
+                       [&](const auto& sample) { observe(loop.controller(), sample); });
+    });
+  }
+}
+
+}  // namespace ictl::scenarios

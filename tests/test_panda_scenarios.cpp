@@ -1,0 +1,176 @@
+// The claims of the Panda scenarios (include/ictl/scenarios/panda.hpp, docs/reproduction.md), in
+// the 1 kHz loop with the torque-rate limit, the form a Panda user runs: the stiffness law settles
+// on the table with the contact force of (26), keeps contact while sliding, never reaches a torque
+// limit and never moves faster than 1000 N m/s; the adaptive law tracks in free space with the tool
+// and payload unknown and identifies both; MuJoCo and the built-in plant agree.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ictl/scenarios/panda.hpp"
+#include "ictl/urdf/load.hpp"
+#ifdef ICTL_HAVE_MUJOCO
+#include "ictl/mujoco/plant.hpp"
+#endif
+
+namespace {
+
+namespace sc = ictl::scenarios;
+using Vec3 = Eigen::Vector3d;
+using Vec7 = ictl::Vector<double, 7>;
+
+const sc::PandaModels& models() {
+  static const sc::PandaModels m{
+      ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/panda.urdf", "panda_link0",
+                             "panda_link8"),
+      ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/panda_tool.urdf", "panda_link0",
+                             "panda_tool_tip")};
+  return m;
+}
+
+// The command against the limits: smallest margin, largest rate between ticks, counted from the
+// torque before the first tick (the robot holding its pose: the gravity torque at q0).
+struct Torques {
+  Vec7 T = ictl::chains::panda_torque_limits(), last;
+  double margin = INFINITY, rate = 0;
+  explicit Torques(const sc::PandaChain& plant, const Vec7& q0)
+      : last(plant.gravity(plant.workspace(q0))) {}
+  void add(const Vec7& u) {
+    margin = std::min(margin, (T - u.cwiseAbs()).minCoeff());
+    rate = std::max(rate, (u - last).cwiseAbs().maxCoeff() / 1e-3);
+    last = u;
+  }
+};
+
+struct StiffnessRun {
+  double fe_end = 0, fe_star = 0, qd_end = 0, fe_min_sliding = INFINITY;
+  Torques torques;
+  StiffnessRun(const sc::PandaChain& plant, const Vec7& q0) : torques(plant, q0) {}
+  Eigen::MatrixXd x;  // the tool point at every ms
+};
+
+StiffnessRun run_stiffness(const sc::PandaStiffnessScenario& s) {
+  const auto setup = sc::PandaStiffnessSetup::make(s, models());
+  StiffnessRun r(setup.plant, s.q0);
+  r.fe_star =
+      setup.table
+          .force(setup.x_press + setup.law.equilibrium(setup.table, setup.x_press), Vec3::Zero())
+          .norm();
+  r.x.resize(3, static_cast<Eigen::Index>(std::lround(s.duration * 1e3)) + 1);
+  Eigen::Index k = 0;
+  sc::run_panda(
+      sc::PandaLoop::sampled, setup.plant, setup.law, setup.table, setup.path, s.q0, s.duration,
+      [&](const auto&, const auto& sample) {
+        r.torques.add(sample.output.u);
+        r.fe_end = sample.measurement.fe.norm();
+        r.qd_end = sample.measurement.qd.norm();
+        if (s.sliding() && sample.t >= s.settle && sample.t <= s.settle + 2 * s.slide_time) {
+          r.fe_min_sliding = std::min(r.fe_min_sliding, r.fe_end);
+        }
+        r.x.col(k++) = sample.measurement.x;
+      });
+  return r;
+}
+
+TEST(PandaScenarios, StiffnessPressSettlesWithTheForceOf26WithinTheLimits) {
+  const StiffnessRun r = run_stiffness(sc::panda_stiffness_press());
+  std::printf(
+      "press, 1 kHz: |f_e| = %.6g N at rest (|qd| %.2g), (26) %.6g N; smallest margin "
+      "%.3g N m; largest rate %.4g N m/s\n",
+      r.fe_end, r.qd_end, r.fe_star, r.torques.margin, r.torques.rate);
+  // At rest the law's equilibrium is (26) exactly; the Panda's friction is zero at rest.
+  // Measured 1e-11 N.
+  EXPECT_LT(r.qd_end, 1e-6);
+  EXPECT_NEAR(r.fe_end, r.fe_star, 1e-6);
+  EXPECT_GT(r.fe_star, 1.0);         // it presses (3.9 N: M_P,z of the envelope)
+  EXPECT_GT(r.torques.margin, 0.0);  // measured 9.25 N m; guaranteed > 0 by (22)
+  EXPECT_LE(r.torques.rate, 1000 * (1 + 1e-9));
+}
+
+TEST(PandaScenarios, StiffnessSlideKeepsContactAndReturnsToTheEquilibrium) {
+  const StiffnessRun r = run_stiffness(sc::panda_stiffness_slide());
+  std::printf("slide, 1 kHz: |f_e| >= %.4g N while sliding, %.6g N at the end ((26) %.6g N)\n",
+              r.fe_min_sliding, r.fe_end, r.fe_star);
+  EXPECT_GT(r.fe_min_sliding, 0.5 * r.fe_star);  // measured 3.64 of 3.90 N
+  EXPECT_NEAR(r.fe_end, r.fe_star, 1e-6);
+  EXPECT_GT(r.torques.margin, 0.0);
+  EXPECT_LE(r.torques.rate, 1000 * (1 + 1e-9));
+}
+
+TEST(PandaScenarios, ImpedanceTracksAndIdentifiesTheUnknownToolAndPayload) {
+  const sc::PandaImpedanceScenario s;
+  const auto setup = sc::PandaImpedanceSetup::make(s, models());
+  const double flange = setup.model.kinematic_parameters()(0);
+  const double tool_true = setup.plant.kinematic_parameters()(0) - flange;
+  const double mass_true = setup.plant.dynamic_parameters()(60);
+  const double turn = 2 * M_PI / s.omega;
+  double err_free = 0, tool_free = 0, mass_end = 0, fe_max = 0;
+  std::size_t indefinite = 0;
+  Torques torques(setup.plant, s.q0);
+  using Law = sc::PandaImpedanceSetup::Law;
+  sc::run_panda(sc::PandaLoop::sampled, setup.plant, setup.law, setup.wall, setup.circle, s.q0,
+                s.duration, [&](const auto&, const auto& sample) {
+                  const Law::State st = sample.controller_state.template head<Law::kStateSize>();
+                  torques.add(sample.output.u);
+                  if (sample.t >= s.t_shift - turn && sample.t < s.t_shift) {
+                    err_free =
+                        std::max(err_free, (sample.reference.x - sample.measurement.x).norm());
+                    tool_free = st.theta_k_hat()(0) - flange;
+                  }
+                  mass_end = st.theta_d_hat()(60);
+                  fe_max = std::max(fe_max, sample.measurement.fe.norm());
+                  indefinite += !sample.output.inertia_estimate_positive;
+                });
+  std::printf(
+      "impedance, 1 kHz: last free turn error %.3g mm; tool %.5f m (true %.4f, guess "
+      "%.3f); link 7 mass %.4g kg (true %.4g); max |f_e| %.3g N; margin %.3g N m; rate "
+      "%.4g N m/s\n",
+      1e3 * err_free, tool_free, tool_true, s.tool_guess, mass_end, mass_true, fe_max,
+      torques.margin, torques.rate);
+  EXPECT_LT(err_free, 1e-3);                           // measured 0.46 mm
+  EXPECT_NEAR(tool_free, tool_true, 1e-3);             // measured 0.08 mm from 30 mm off
+  EXPECT_NEAR(mass_end, mass_true, 0.05 * mass_true);  // measured 0.1 % from 64 % off
+  EXPECT_EQ(indefinite, 0U);                           // the projection keeps M^ physical
+  EXPECT_GT(fe_max, 5.0);                              // the wall is reached (11.8 N)
+  EXPECT_GT(torques.margin, 0.0);
+  // The law's first command is the bare arm's gravity torque, 1.3 kg short of the plant's: the
+  // limit ramps it in (without the limit: a jump of 7e3 N m/s).
+  EXPECT_LE(torques.rate, 1000 * (1 + 1e-9));
+}
+
+#ifdef ICTL_HAVE_MUJOCO
+TEST(PandaScenarios, MuJoCoAndTheBuiltInPlantAgree) {
+  // The press on MuJoCo (panda_tool.xml, the same friction) against the built-in plant, both in
+  // the same 1 kHz loop. They differ in how a step treats the stiff contact and the friction:
+  // MuJoCo holds them over each 0.1 ms step, the built-in RK4 evaluates them at every stage; at
+  // the impact on the 10^4 N/m table that gives the largest difference (measured 0.056 mm).
+  const sc::PandaStiffnessScenario s = sc::panda_stiffness_press();
+  const StiffnessRun built_in = run_stiffness(s);
+  const auto setup = sc::PandaStiffnessSetup::make(s, models());
+  const auto mj =
+      ictl::mujoco::Model::from_file(std::string(ICTL_MODEL_DIR) + "/mjcf/panda_tool.xml");
+  ictl::mujoco::Plant<7, 3> plant(mj, "tool_tip", Eigen::Matrix3d::Identity());
+  plant.set_friction(ictl::chains::panda_friction());
+  plant.set_state(s.q0, Vec7::Zero());
+  ictl::mujoco::RunSettings rs;
+  rs.duration = s.duration;
+  rs.steps_per_tick = 10;
+  double dx = 0, fe_end = 0;
+  Eigen::Index k = 0;
+  ictl::mujoco::run(plant, sc::panda_rate_limited(setup.law, setup.plant, s.q0), setup.table,
+                    setup.path, ictl::chains::panda_torque_limits(), rs, [&](const auto& sample) {
+                      dx = std::max(dx, (sample.measurement.x - built_in.x.col(k++)).norm());
+                      fe_end = sample.measurement.fe.norm();
+                    });
+  std::printf(
+      "MuJoCo against the built-in plant: max |x_mj - x| = %.3g mm, final |f_e| %.6g vs "
+      "%.6g N\n",
+      1e3 * dx, fe_end, built_in.fe_end);
+  EXPECT_LT(dx, 2e-4);
+  EXPECT_NEAR(fe_end, built_in.fe_end, 1e-6);
+}
+#endif
+
+}  // namespace
