@@ -31,10 +31,13 @@ if(TARGET ictl_reproduce)
   add_dependencies(test_output_contract ictl_reproduce)
 endif()
 
-add_test(NAME install_and_consume
-         COMMAND ${CMAKE_COMMAND} -DICTL_BUILD=${CMAKE_BINARY_DIR} -DICTL_SOURCE=${PROJECT_SOURCE_DIR}
-                 -DICTL_VERSION=${PROJECT_VERSION}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+# Packaging, not memory: left out of the sanitizer build.
+if(NOT ICTL_SANITIZE)
+  add_test(NAME install_and_consume
+           COMMAND ${CMAKE_COMMAND} -DICTL_BUILD=${CMAKE_BINARY_DIR} -DICTL_SOURCE=${PROJECT_SOURCE_DIR}
+                   -DICTL_VERSION=${PROJECT_VERSION}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+endif()
 ictl_test(test_saturation)
 ictl_test(test_stiffness_models)
 ictl_test(test_saturating_stiffness)

@@ -230,9 +230,9 @@ struct PandaImpedanceSetup {
     g.B_d.setConstant(s.B_d);
     g.K_d.setConstant(s.K_d);
     g.K_D.setConstant(s.K_D);
-    const PandaChain::DynParams th = model.dynamic_parameters();
+    const PandaChain::DynParams& th = model.dynamic_parameters();
     PandaChain::DynParams sigma;
-    for (int k = 0; k < 7; ++k) {
+    for (Eigen::Index k = 0; k < 7; ++k) {
       const double m0 = th(10 * k), r = s.payload_reach, mp = s.payload_mass;
       const bool payload = k == 6;
       const double sm = payload ? mp : 0.1 * m0;
@@ -255,7 +255,7 @@ struct PandaImpedanceSetup {
     // tool offset in [0, 0.5] m.
     o.theta_d_min = th - 3 * sigma;
     o.theta_d_max = th + 3 * sigma;
-    for (int k = 0; k < 7; ++k) {
+    for (Eigen::Index k = 0; k < 7; ++k) {
       o.theta_d_min(10 * k) = std::max(o.theta_d_min(10 * k), 0.5 * th(10 * k));
     }
     o.theta_k_min.setConstant(model.kinematic_parameters()(0));
