@@ -1,8 +1,8 @@
 // The saturating stiffness law on a redundant arm (the Franka Panda, n = 7 > m = 3): the bound
 // |u_i| < T_i holds at 10^5 random states with the null-space term on, for designs that meet (22)
-// with its bound; the term's damping only removes energy (V of (29) does not increase, and does
-// with its sign flipped); the torque-rate limit keeps |du/dt| <= r and the bound; the Panda's
-// identified friction reproduces the published values.
+// with its bound (the torque envelope's among them); the term's damping only removes energy (V of
+// (29) does not increase, and does with its sign flipped); the torque-rate limit keeps |du/dt| <= r
+// and the bound; the Panda's identified friction reproduces the published values.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -70,7 +70,15 @@ TEST(RedundantStiffness, TheBoundHoldsWithTheNullSpaceTermAtTenToTheFiveStates) 
     Vec3 MP(unit(gen) + 0.1, unit(gen) + 0.1, unit(gen) + 0.1), MD(unit(gen), unit(gen), unit(gen));
     MD = MD.cwiseMax(0.01);
     const double demand = g.form == ictl::StiffnessForm::sp_sd ? (MP + MD).norm() : MP.norm();
-    const double scale = (0.5 + 0.499 * unit(gen)) * u_M / demand;
+    double scale = (0.5 + 0.499 * unit(gen)) * u_M / demand;
+    if (d < 2) {  // the torque envelope's own design (ictl_tune's), SP-SD and SPD
+      const auto env = ictl::stiffness_envelope<double, 7, 3>(
+          T, panda().gravity_bound(), panda().jacobian_bound(), g.form, Vec3(1, 1, 2),
+          Vec3::Constant(0.3), 0.01, g.null_bound);
+      MP = env.M_P;
+      MD = g.form == ictl::StiffnessForm::sp_sd ? env.M_D : Vec3::Constant(3.0);
+      scale = 1;
+    }
     const Law law(panda(), g, sp(MP * scale), sd(MD * scale));
     ASSERT_TRUE(law.design().sufficient());
     for (int k = 0; k < 2000; ++k) {
