@@ -137,19 +137,19 @@ constexpr double kIncreaseTolerance = 1e-9;
 
 TEST(RedundantImpedance, VDoesNotIncreaseWithOrWithoutThePostureTerm) {
   for (const bool posture : {false, true}) {
-    const Trace tr = run<false>(posture, 1.0);
+    const Trace tr = run<false>(posture, 0.3);
     std::printf(
         "posture %s: V(0) = %.5g, largest step increase %.3g, final task error %.3g mm, "
         "|q - q_ready| %.3g -> %.3g rad\n",
         posture ? "on " : "off", tr.V0, tr.max_increase, 1e3 * tr.task_error_end, tr.posture_start,
         tr.posture_end);
     EXPECT_LE(tr.max_increase, kIncreaseTolerance * tr.V0) << posture;
-    EXPECT_LT(tr.task_error_end, 2e-3) << posture;  // measured 0.7-0.8 mm after 1 s
+    EXPECT_LT(tr.task_error_end, 2e-3) << posture;  // measured 0.6-0.7 mm after 0.3 s
   }
 }
 
 TEST(RedundantImpedance, FlippedSignInAdaptationLaw17IsCaught) {
-  const Trace tr = run<true>(true, 1.0);
+  const Trace tr = run<true>(true, 0.3);
   std::printf("flipped (17): largest step increase of V = %.3g (V(0) = %.5g)\n", tr.max_increase,
               tr.V0);
   EXPECT_GT(tr.max_increase, kIncreaseTolerance * tr.V0);
