@@ -16,13 +16,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "analysis_columns.hpp"
 #include "ictl/io/csv.hpp"
 #include "ictl/models/inverse_kinematics.hpp"
-#include "ictl/scenarios/impedance.hpp"
-#include "ictl/scenarios/stiffness.hpp"
-#include "ictl/sim/measurement_model.hpp"
-#include "ictl/sim/sampled.hpp"
+#include "ictl/scenarios/runner.hpp"
 
 namespace {
 
@@ -62,84 +58,35 @@ struct Options {
   }
 };
 
-// The sensor model of the options for a robot of N joints and M task coordinates.
-template <int N, int M>
-ictl::SensorModel<double, N, M> sensor_model(const Options& o) {
-  ictl::SensorSettings<double, N, M> s;
+// The run settings of the options: the loop period and the sensor model.
+ictl::scenarios::RunSettings run_settings(const Options& o) {
+  ictl::scenarios::RunSettings r;
+  r.period = o.period;
   if (o.noise) {
-    s.q_noise.setConstant((*o.noise)(0));
-    s.qd_noise.setConstant((*o.noise)(1));
-    s.x_noise.setConstant((*o.noise)(2));
-    s.fe_noise.setConstant((*o.noise)(3));
+    r.sensor.q_noise = (*o.noise)(0);
+    r.sensor.qd_noise = (*o.noise)(1);
+    r.sensor.x_noise = (*o.noise)(2);
+    r.sensor.fe_noise = (*o.noise)(3);
   }
-  s.q_resolution.setConstant(o.encoder);
-  s.fe_bias.setConstant(o.fe_bias);
-  s.delay = o.delay;
-  s.seed = o.seed;
-  return ictl::SensorModel<double, N, M>(s);
+  r.sensor.encoder = o.encoder;
+  r.sensor.fe_bias = o.fe_bias;
+  r.sensor.delay = o.delay;
+  r.sensor.seed = o.seed;
+  return r;
 }
 
-// Runs scenario s in the continuous formulation, or with --period in a fixed-period loop read
-// through the sensor model, and calls observe(loop, sig) at every logged instant; sig is a
-// ClosedLoop::Signals or an ictl::Sample, which name their fields alike.
-template <class Scenario, class Observe>
-void run_scenario(const Scenario& s, const Options& o, Observe&& observe) {
-  if (!o.period) {
-    ictl::scenarios::run(s, observe);
-    return;
-  }
-  ictl::scenarios::with_loop(s, [&](const auto& loop, const auto& X0) {
-    using Loop = std::decay_t<decltype(loop)>;
-    ictl::SampledSettings ss;
-    ss.period = *o.period;
-    ss.substeps = std::max(1, static_cast<int>(std::lround(*o.period / s.step)));
-    ss.duration = s.duration;
-    ss.log_period = std::max(1e-3, *o.period);
-    const auto sensor = sensor_model<Loop::N, Loop::M>(o);
-    ictl::simulate_sampled(loop, X0, ss, sensor,
-                           [&](const auto& sample) { observe(loop, sample); });
-  });
-}
-
-// The contract's columns and the controller's, then what the controller read when a sensor model
-// is on (qm, dqm, xm, fem).
-template <class Row, class Loop, class Sig>
-void record(Row& row, const Loop& loop, const Sig& sig, const Options& o) {
-  ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau,
-                       loop.controller(), sig.controller_state);
-  if constexpr (std::is_same_v<Sig, ictl::Sample<std::decay_t<decltype(loop.controller())>>>) {
-    if (o.sensor()) {
-      row.add("qm", sig.measured.q);
-      row.add("dqm", sig.measured.qd);
-      row.add("xm", sig.measured.x);
-      row.add("fem", sig.measured.fe);
-    }
-  }
-}
-
-// The largest |du_i/dt| between consecutive logged samples (1 ms apart), and at which joint.
 template <int N>
-struct TorqueRate {
-  Eigen::Matrix<double, N, 1> last = Eigen::Matrix<double, N, 1>::Zero();
-  double t_last = NAN, worst = 0;
-  int joint = 0;
-  void add(double t, const Eigen::Matrix<double, N, 1>& u) {
-    if (!std::isnan(t_last) && t > t_last) {
-      for (int i = 0; i < N; ++i) {
-        const double r = std::abs(u(i) - last(i)) / (t - t_last);
-        if (r > worst) {
-          worst = r;
-          joint = i + 1;
-        }
-      }
-    }
-    last = u;
-    t_last = t;
+void print_rate(const ictl::scenarios::TorqueRate<N>& rate) {
+  std::printf("  largest |du_i/dt| between 1 ms samples: %.4g N m/s (joint %d)\n", rate.worst,
+              rate.joint);
+}
+
+// A diverged run: say where, and fail.
+void check_end(const ictl::scenarios::RunEnd& end) {
+  if (end.diverged) {
+    throw std::runtime_error(end.what);
   }
-  void print() const {
-    std::printf("  largest |du_i/dt| between 1 ms samples: %.4g N m/s (joint %d)\n", worst, joint);
-  }
-};
+}
 
 // What the run was: integration or loop period, and the sensor model.
 std::string run_kind(double step, const Options& o) {
@@ -258,54 +205,12 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
       (std::filesystem::path(o.out) / (s.name + o.rate() + o.suffix + ".csv")).string();
   ictl::CsvWriter csv(path);
 
-  const double tail_start = s.duration - 1.0;  // summary window: the last second
-  double xi_tail = 0, xt_tail = 0, u_peak1 = 0, u_peak2 = 0, tau_peak1 = 0, tau_peak2 = 0;
-  TorqueRate<2> rate;
-  double fe_min = INFINITY, fe_max = 0, V0 = 0, Vend = 0;
-  std::size_t contact = 0, rows = 0, faults = 0, damped = 0, indefinite = 0;
-  ictl::Vector<double, 5> thd{};
-  ictl::Vector<double, 2> thk{};
-
-  run_scenario(s, o, [&](const auto& loop, const auto& sig) {
-    const double V = loop.controller().lyapunov(sig.output, sig.controller_state,
-                                                loop.plant().dynamic_parameters(),
-                                                loop.plant().kinematic_parameters());
-    auto& row = csv.begin_row();
-    record(row, loop, sig, o);
-    ictl_examples::add_impedance_columns(row, loop.controller(), sig.output, sig.controller_state,
-                                         loop.plant().dynamic_parameters(),
-                                         loop.plant().kinematic_parameters());
+  const auto r = run_settings(o);
+  const auto sum = ictl::scenarios::run_summarized(s, r, [&](const auto& loop, const auto& sig) {
+    ictl::scenarios::record_row(csv.begin_row(), loop, sig, s, r);
     csv.end_row();
-
-    ++rows;
-    if (sig.t == 0) {
-      V0 = V;
-    }
-    Vend = V;
-    rate.add(sig.t, sig.output.u);
-    u_peak1 = std::max(u_peak1, std::abs(sig.output.u(0)));
-    u_peak2 = std::max(u_peak2, std::abs(sig.output.u(1)));
-    tau_peak1 = std::max(tau_peak1, std::abs(sig.tau(0)));
-    tau_peak2 = std::max(tau_peak2, std::abs(sig.tau(1)));
-    damped += sig.output.status == ictl::ControlStatus::singular_jacobian;
-    indefinite += !sig.output.inertia_estimate_positive;
-    faults += sig.output.status == ictl::ControlStatus::invalid_measurement ||
-              sig.output.status == ictl::ControlStatus::non_finite;
-    const double fe = sig.measurement.fe.norm();
-    if (fe > 0) {
-      ++contact;
-    }
-    if (sig.t >= 1.0) {  // after the initial transient
-      fe_min = std::min(fe_min, fe);
-      fe_max = std::max(fe_max, fe);
-    }
-    if (sig.t >= tail_start) {
-      xi_tail = std::max(xi_tail, sig.output.xi.norm());
-      xt_tail = std::max(xt_tail, (sig.reference.x - sig.measurement.x).norm());
-    }
-    thd = sig.controller_state.theta_d_hat();
-    thk = sig.controller_state.theta_k_hat();
   });
+  check_end(sum.end);
   csv.close();
 
   std::printf(
@@ -313,27 +218,29 @@ void run_impedance(ictl::scenarios::ImpedanceScenario s, const Options& o) {
       o.suffix.c_str(), s.duration, run_kind(s.step, o).c_str(),
       s.potential == ictl::scenarios::ImpedanceScenario::PotentialKind::pd ? "PD" : "Tanh(P)D",
       s.friction ? "on" : "off", s.clip_torque ? "clipped at (150, 15) N m" : "not clipped");
-  std::printf("  last 1 s: max |xi~| = %.3g m, max |x_d - x| = %.3g m\n", xi_tail, xt_tail);
-  std::printf("  peak |u| = (%.4g, %.4g) N m, peak |tau| = (%.4g, %.4g) N m\n", u_peak1, u_peak2,
-              tau_peak1, tau_peak2);
-  rate.print();
-  std::printf("  final theta_k^ = (%.4f, %.4f) m [true 0.45, 0.45]\n", thk(0), thk(1));
-  std::printf("  final theta_d^ = (%.4f, %.4f, %.4f, %.3f, %.4f)\n", thd(0), thd(1), thd(2), thd(3),
-              thd(4));
-  std::printf("  V(0) = %.4g, V(end) = %.4g\n", V0, Vend);
+  std::printf("  last 1 s: max |xi~| = %.3g m, max |x_d - x| = %.3g m\n", sum.xi_tail, sum.xt_tail);
+  std::printf("  peak |u| = (%.4g, %.4g) N m, peak |tau| = (%.4g, %.4g) N m\n", sum.u_peak(0),
+              sum.u_peak(1), sum.tau_peak(0), sum.tau_peak(1));
+  print_rate(sum.rate);
+  std::printf("  final theta_k^ = (%.4f, %.4f) m [true 0.45, 0.45]\n", sum.theta_k(0),
+              sum.theta_k(1));
+  std::printf("  final theta_d^ = (%.4f, %.4f, %.4f, %.3f, %.4f)\n", sum.theta_d(0), sum.theta_d(1),
+              sum.theta_d(2), sum.theta_d(3), sum.theta_d(4));
+  std::printf("  V(0) = %.4g, V(end) = %.4g\n", sum.V0, sum.Vend);
   if (s.path == ictl::scenarios::ImpedanceScenario::Path::ring) {
     std::printf("  contact in %.1f%% of samples; |f_e| for t >= 1 s in [%.3g, %.3g] N\n",
-                100.0 * static_cast<double>(contact) / static_cast<double>(rows), fe_min, fe_max);
+                100.0 * static_cast<double>(sum.contact) / static_cast<double>(sum.rows),
+                sum.fe_min, sum.fe_max);
   }
-  if (damped) {
-    std::printf("  J^ near singular (damped inverse): %zu samples\n", damped);
+  if (sum.damped) {
+    std::printf("  J^ near singular (damped inverse): %zu samples\n", sum.damped);
   }
-  if (faults) {
-    std::printf("  controller faults (safe command, state held): %zu samples\n", faults);
+  if (sum.faults) {
+    std::printf("  controller faults (safe command, state held): %zu samples\n", sum.faults);
   }
-  std::printf("  M(q, theta_d^) not positive definite: %zu samples%s\n", indefinite,
-              indefinite ? " (the estimates stopped being physical)" : "");
-  std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
+  std::printf("  M(q, theta_d^) not positive definite: %zu samples%s\n", sum.indefinite,
+              sum.indefinite ? " (the estimates stopped being physical)" : "");
+  std::printf("  -> %s (%zu rows)\n", path.c_str(), sum.rows);
 }
 
 void apply(const Options& o, ictl::scenarios::StiffnessScenario& s) {
@@ -383,89 +290,47 @@ void run_stiffness(ictl::scenarios::StiffnessScenario s, const Options& o) {
                             (s.name + (s.chain ? "_chain" : "") + o.rate() + o.suffix + ".csv"))
                                .string();
   ictl::CsvWriter csv(path);
-  Eigen::Vector3d peak = Eigen::Vector3d::Zero(), xbar_end = Eigen::Vector3d::Zero(),
-                  fe_end = Eigen::Vector3d::Zero();
-  Eigen::Vector3d residual = Eigen::Vector3d::Zero();
-  double margin = INFINITY, V_rise = 0, V_prev = NAN, fe_max = 0, qd_end = 0;
-  TorqueRate<3> rate;
-  double moving_residual = NAN, moving_qd = NAN;
-  std::size_t rows = 0, faults = 0;
-  std::string design, accuracy_at_target, accuracy_at_end;
-
-  run_scenario(s, o, [&](const auto& loop, const auto& sig) {
-    const auto& ctrl = loop.controller();
-    const auto& env = loop.environment();
-    const double V = ctrl.lyapunov(sig.measurement, sig.reference, sig.output, env);  // (29)
-    auto& row = csv.begin_row();
-    record(row, loop, sig, o);
-    ictl_examples::add_stiffness_columns(row, ctrl, env, sig.measurement, sig.reference, sig.output,
-                                         s.T);
+  const auto r = run_settings(o);
+  const auto sum = ictl::scenarios::run_summarized(s, r, [&](const auto& loop, const auto& sig) {
+    ictl::scenarios::record_row(csv.begin_row(), loop, sig, s, r);
     csv.end_row();
-
-    ++rows;
-    if (design.empty()) {
-      design = ctrl.design().report();
-      // The dead band at x_d's configuration (the prediction), reached from q(0).
-      const auto q_d = ictl::inverse_kinematics(loop.plant(), s.desired, sig.measurement.q);
-      accuracy_at_target =
-          q_d ? ctrl.static_accuracy(*q_d).report() : std::string("x_d out of reach");
-    }
-    accuracy_at_end = ctrl.static_accuracy(sig.measurement.q).report();
-    rate.add(sig.t, sig.output.u);
-    for (int i = 0; i < 3; ++i) {
-      peak(i) = std::max(peak(i), std::abs(sig.output.u(i)));
-      margin = std::min(margin, s.T(i) - std::abs(sig.output.u(i)));
-    }
-    if (!std::isnan(V_prev) && !s.tracking()) {
-      V_rise = std::max(V_rise, V - V_prev);
-    }
-    V_prev = V;
-    fe_max = std::max(fe_max, sig.measurement.fe.norm());
-    faults += sig.output.status == ictl::ControlStatus::invalid_measurement ||
-              sig.output.status == ictl::ControlStatus::non_finite;
-    xbar_end = sig.output.xbar;
-    fe_end = sig.measurement.fe;
-    qd_end = sig.measurement.qd.norm();
-    residual = sig.measurement.fe + ctrl.proportional_action(sig.output.xbar);  // (26) at rest
-    if (s.tracking() && std::abs(sig.t - s.path_end()) < 1e-9) {
-      moving_residual = residual.norm();
-      moving_qd = qd_end;
-    }
   });
+  check_end(sum.end);
   csv.close();
 
   std::printf("%s%s%s%s: %.1f s %s, %s%s\n", s.name.c_str(), s.chain ? "_chain" : "",
               o.rate().c_str(), o.suffix.c_str(), s.duration, run_kind(s.step, o).c_str(),
               s.form == ictl::StiffnessForm::sp_sd ? "SP-SD" : "SPD",
               s.chain ? ", the robot as a generic chain" : "");
-  std::printf("  design: %s%s\n", design.c_str(),
+  std::printf("  design: %s%s\n", sum.design.c_str(),
               s.rule == ictl::DesignRule::remark2 ? " [scenario opts into Remark 2]" : "");
-  std::printf("  at x_d, %s\n", accuracy_at_target.c_str());
+  std::printf("  at x_d, %s\n", sum.accuracy_at_target.c_str());
   std::printf(
       "  peak |u| = (%.4g, %.4g, %.4g) against T = (%.4g, %.4g, %.4g): smallest margin %.4g, %s\n",
-      peak(0), peak(1), peak(2), s.T(0), s.T(1), s.T(2), margin,
-      margin > 0 ? "the actuators never saturate" : "THE ACTUATORS SATURATE");
-  rate.print();
+      sum.peak(0), sum.peak(1), sum.peak(2), s.T(0), s.T(1), s.T(2), sum.margin,
+      sum.margin > 0 ? "the actuators never saturate" : "THE ACTUATORS SATURATE");
+  print_rate(sum.rate);
   std::printf(
       "  final x - x_d = (%.4g, %.4g, %.4g) m, f_e = (%.4g, %.4g, %.4g) N (max |f_e| %.4g N)\n",
-      xbar_end(0), xbar_end(1), xbar_end(2), fe_end(0), fe_end(1), fe_end(2), fe_max);
-  if (!std::isnan(moving_residual)) {
+      sum.xbar_end(0), sum.xbar_end(1), sum.xbar_end(2), sum.fe_end(0), sum.fe_end(1),
+      sum.fe_end(2), sum.fe_max);
+  if (!std::isnan(sum.moving_residual)) {
     std::printf(
         "  at the last waypoint (t = %.4g s, |qd| = %.3g, still moving): |f_e + s_P(K_P xbar)| = "
         "%.3g N, the damping of the moving arm, not an equilibrium error\n",
-        s.path_end(), moving_qd, moving_residual);
+        s.path_end(), sum.moving_qd, sum.moving_residual);
   }
   std::printf(
       "  at t = %.4g s (|qd| = %.3g%s): |f_e + s_P(K_P xbar)| = %.3g N (equilibrium (26))\n",
-      s.duration, qd_end, qd_end < 1e-3 ? ", at rest" : ", NOT at rest", residual.norm());
-  std::printf("  where the arm ended, %s\n", accuracy_at_end.c_str());
+      s.duration, sum.qd_end, sum.qd_end < 1e-3 ? ", at rest" : ", NOT at rest", sum.residual);
+  std::printf("  where the arm ended, %s\n", sum.accuracy_at_end.c_str());
   if (!s.tracking()) {
-    std::printf("  largest increase of V between samples: %.3g\n", V_rise);
+    std::printf("  largest increase of V between samples: %.3g\n", sum.V_rise);
   }
-  if (faults) {
-    std::printf("  controller faults (safe command, state held): %zu samples\n", faults);
+  if (sum.faults) {
+    std::printf("  controller faults (safe command, state held): %zu samples\n", sum.faults);
   }
-  std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
+  std::printf("  -> %s (%zu rows)\n", path.c_str(), sum.rows);
   if (s.name == "stiffness_t3a_rotradi") {
     const std::string map =
         (std::filesystem::path(o.out) / "stiffness_t3a_rotradi_singularity.csv").string();

@@ -14,8 +14,8 @@
 #include <optional>
 #include <string>
 
-#include "analysis_columns.hpp"
 #include "ictl/ictl.hpp"
+#include "ictl/io/analysis_columns.hpp"
 #include "ictl/mujoco/plant.hpp"
 
 namespace {
@@ -98,9 +98,9 @@ int main(int argc, char** argv) try {
     t1.duration = *o.duration;
   }
   run_on_mujoco(t1, o, "two_link_arm.xml", xz, [](auto& row, const auto& loop, const auto& sample) {
-    ictl_examples::add_impedance_columns(row, loop.controller(), sample.output,
-                                         sample.controller_state, loop.plant().dynamic_parameters(),
-                                         loop.plant().kinematic_parameters());
+    ictl::add_impedance_columns(row, loop.controller(), sample.output, sample.controller_state,
+                                loop.plant().dynamic_parameters(),
+                                loop.plant().kinematic_parameters());
   });
 
   for (auto s : {ictl::scenarios::stiffness_t1_scara(), ictl::scenarios::stiffness_t1_rotradi()}) {
@@ -112,9 +112,9 @@ int main(int argc, char** argv) try {
         s.robot == ictl::scenarios::StiffnessScenario::Robot::scara ? "scara.xml" : "rotradi.xml";
     run_on_mujoco(s, o, file, Eigen::Matrix3d::Identity(),
                   [&](auto& row, const auto& loop, const auto& sample) {
-                    ictl_examples::add_stiffness_columns(row, loop.controller(), loop.environment(),
-                                                         sample.measurement, sample.reference,
-                                                         sample.output, s.T);
+                    ictl::add_stiffness_columns(row, loop.controller(), loop.environment(),
+                                                sample.measurement, sample.reference, sample.output,
+                                                s.T);
                   });
   }
   return 0;

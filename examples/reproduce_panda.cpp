@@ -14,7 +14,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "analysis_columns.hpp"
+#include "ictl/io/analysis_columns.hpp"
 #include "ictl/io/csv.hpp"
 #include "ictl/io/record.hpp"
 #include "ictl/scenarios/panda.hpp"
@@ -149,8 +149,8 @@ void run_stiffness(const sc::PandaStiffnessScenario& s, const sc::PandaModels& m
         auto& row = csv.begin_row();
         ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau, ctrl,
                              sig.controller_state);
-        ictl_examples::add_stiffness_columns(row, law, table, sig.measurement, sig.reference,
-                                             sig.output, torque.T);
+        ictl::add_stiffness_columns(row, law, table, sig.measurement, sig.reference, sig.output,
+                                    torque.T);
         csv.end_row();
         ++rows;
         torque.add(sig.t, sig.output.u);
@@ -218,9 +218,8 @@ void run_impedance(const sc::PandaImpedanceScenario& s, const sc::PandaModels& m
         auto& row = csv.begin_row();
         ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau, ctrl,
                              sig.controller_state);
-        ictl_examples::add_impedance_columns(row, law, sig.output, st,
-                                             setup.plant.dynamic_parameters(),
-                                             setup.plant.kinematic_parameters());
+        ictl::add_impedance_columns(row, law, sig.output, st, setup.plant.dynamic_parameters(),
+                                    setup.plant.kinematic_parameters());
         csv.end_row();
         ++rows;
         torque.add(sig.t, sig.output.u);

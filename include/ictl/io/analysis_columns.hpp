@@ -1,11 +1,11 @@
-// Columns the reproduction programs add to the contract's: the Lyapunov functions of the papers
-// and, for [SS], the desired force of its "force error" and the actuator limits. Shared by the
-// built-in and the MuJoCo runs so each is written once.
+// Columns the scenario runs add to the contract's: the Lyapunov functions of the papers and, for
+// [SS], the desired force of its "force error" and the actuator limits. Shared by the built-in,
+// MuJoCo and Panda runs (and the Python module) so each is written once.
 #pragma once
 
 #include <Eigen/Core>
 
-namespace ictl_examples {
+namespace ictl {
 
 /// [AI]: V of (31) with the plant's true parameters.
 template <class Row, class Law, class Output, class State, class DynParams, class KinParams>
@@ -26,4 +26,4 @@ void add_stiffness_columns(Row& row, const Law& law, const Environment& env, con
   row.add("limit", T);
 }
 
-}  // namespace ictl_examples
+}  // namespace ictl
