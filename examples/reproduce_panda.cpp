@@ -17,7 +17,7 @@
 #include "ictl/io/analysis_columns.hpp"
 #include "ictl/io/csv.hpp"
 #include "ictl/io/record.hpp"
-#include "ictl/scenarios/panda.hpp"
+#include "ictl/scenarios/panda_runner.hpp"
 #include "ictl/urdf/load.hpp"
 #ifdef ICTL_HAVE_MUJOCO
 #include "ictl/mujoco/plant.hpp"
@@ -44,59 +44,29 @@ struct Paths {
   std::string out = "results", urdf = ICTL_URDF_DIR, mjcf = ICTL_MJCF_DIR;
 };
 
-// The law under a RateLimited wrapper or not.
-template <class C>
-const C& law_of(const C& c) {
-  return c;
-}
-template <class C>
-const C& law_of(const ictl::RateLimited<C>& c) {
-  return c.controller();
+// What every run reports: the command against the limits and its rate.
+void print_torque(const sc::PandaTorqueReport& t) {
+  std::printf("  peak |u_i| = (");
+  for (int i = 0; i < 7; ++i) {
+    std::printf("%s%.3g", i ? ", " : "", t.peak(i));
+  }
+  std::printf(") N m against T = (87 x4, 12 x3): smallest margin %.3g N m (joint %d)\n", t.margin,
+              t.margin_joint);
+  std::printf("  largest |du_i/dt| between 1 ms samples: %.4g N m/s (joint %d) against 1000: %s\n",
+              t.rate, t.rate_joint, t.rate < 1000 * (1 + 1e-9) ? "within" : "EXCEEDED");
+  if (t.clipped) {
+    std::printf("  THE COMMAND REACHED THE TORQUE LIMITS (clipped) in %zu samples\n", t.clipped);
+  } else {
+    std::printf("  the command never reached the torque limits\n");
+  }
 }
 
-// What every run reports: the command against the limits and its rate.
-struct TorqueReport {
-  Vec7 T = ictl::chains::panda_torque_limits();
-  Vec7 peak = Vec7::Zero(), last = Vec7::Zero();
-  double margin = INFINITY, rate = 0, t_last = NAN;
-  int rate_joint = 0, margin_joint = 0;
-  std::size_t clipped = 0;
-  void add(double t, const Vec7& u) {
-    for (int i = 0; i < 7; ++i) {
-      peak(i) = std::max(peak(i), std::abs(u(i)));
-      if (T(i) - std::abs(u(i)) < margin) {
-        margin = T(i) - std::abs(u(i));
-        margin_joint = i + 1;
-      }
-      if (!std::isnan(t_last) && t > t_last) {
-        const double r = std::abs(u(i) - last(i)) / (t - t_last);
-        if (r > rate) {
-          rate = r;
-          rate_joint = i + 1;
-        }
-      }
-    }
-    clipped += (u.cwiseAbs() - T).maxCoeff() >= 0;
-    last = u;
-    t_last = t;
+// A diverged run: say where, and fail.
+void check_end(const sc::RunEnd& end) {
+  if (end.diverged) {
+    throw std::runtime_error(end.what);
   }
-  void print() const {
-    std::printf("  peak |u_i| = (");
-    for (int i = 0; i < 7; ++i) {
-      std::printf("%s%.3g", i ? ", " : "", peak(i));
-    }
-    std::printf(") N m against T = (87 x4, 12 x3): smallest margin %.3g N m (joint %d)\n", margin,
-                margin_joint);
-    std::printf(
-        "  largest |du_i/dt| between 1 ms samples: %.4g N m/s (joint %d) against 1000: %s\n", rate,
-        rate_joint, rate < 1000 * (1 + 1e-9) ? "within" : "EXCEEDED");
-    if (clipped) {
-      std::printf("  THE COMMAND REACHED THE TORQUE LIMITS (clipped) in %zu samples\n", clipped);
-    } else {
-      std::printf("  the command never reached the torque limits\n");
-    }
-  }
-};
+}
 
 // Runs `law` on the plant by `runner` and calls observe(controller, sample) every 1 ms.
 template <class Law, class Env, class Traj, class Observe>
@@ -133,44 +103,22 @@ void run_stiffness(const sc::PandaStiffnessScenario& s, const sc::PandaModels& m
   const sc::PandaStiffnessSetup setup = sc::PandaStiffnessSetup::make(s, models);
   const std::string path = csv_path(paths, s.name, r);
   ictl::CsvWriter csv(path);
-  TorqueReport torque;
   const auto& table = setup.table;
-  // The contact force at the equilibrium (26) for the held x_d.
-  const Vec3 x_star = setup.x_press + setup.law.equilibrium(table, setup.x_press);
-  const double fe_star = table.force(x_star, Vec3::Zero()).norm();
-  double fe_end = 0, qd_end = 0, settle_fe = 0, lift = INFINITY, lag = 0, V_rise = 0;
-  double V_prev = NAN;
-  Vec3 x_end = Vec3::Zero();
-  std::size_t rows = 0;
-  const double slide_end = s.settle + 2 * s.slide_time;
-  run(r, setup.plant, setup.law, table, setup.path, s.q0, s.duration, paths,
+  const Vec7 T = ictl::chains::panda_torque_limits();
+  const auto sum = sc::summarize_panda<sc::PandaStiffnessSummary>(
+      s, setup,
+      [&](auto&& observe) {
+        run(r, setup.plant, setup.law, table, setup.path, s.q0, s.duration, paths, observe);
+      },
       [&](const auto& ctrl, const auto& sig) {
-        const auto& law = law_of(ctrl);
         auto& row = csv.begin_row();
         ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau, ctrl,
                              sig.controller_state);
-        ictl::add_stiffness_columns(row, law, table, sig.measurement, sig.reference, sig.output,
-                                    torque.T);
+        ictl::add_stiffness_columns(row, sc::law_of(ctrl), table, sig.measurement, sig.reference,
+                                    sig.output, T);
         csv.end_row();
-        ++rows;
-        torque.add(sig.t, sig.output.u);
-        const double fe = sig.measurement.fe.norm();
-        const double V = law.lyapunov(sig.measurement, sig.reference, sig.output, table);
-        if (!s.sliding() && !std::isnan(V_prev)) {
-          V_rise = std::max(V_rise, V - V_prev);
-        }
-        V_prev = V;
-        if (sig.t >= s.settle && sig.t <= slide_end && s.sliding()) {
-          lift = std::min(lift, fe);  // contact kept while sliding?
-          lag = std::max(lag, (sig.measurement.x - sig.reference.x).template head<2>().norm());
-        }
-        if (std::abs(sig.t - s.settle) < 5e-4) {
-          settle_fe = fe;
-        }
-        fe_end = fe;
-        qd_end = sig.measurement.qd.norm();
-        x_end = sig.measurement.x;
       });
+  check_end(sum.end);
   csv.close();
   std::printf("%s%s: %.1f s, %s\n", s.name.c_str(), suffix(r), s.duration, describe(r));
   std::printf(
@@ -178,23 +126,23 @@ void run_stiffness(const sc::PandaStiffnessScenario& s, const sc::PandaModels& m
       "z, %.4g kg on link 7 in all, Gaz et al. friction; the law knows this model\n",
       setup.plant.kinematic_parameters()(0), setup.plant.dynamic_parameters()(60));
   std::printf("  envelope (22): %s\n", setup.envelope.report().c_str());
-  torque.print();
+  print_torque(sum.torque);
   std::printf(
       "  at t = %.3g s: |f_e| = %.4g N; at t = %.3g s (|qd| = %.2g%s): |f_e| = %.4g N, "
       "(26) predicts %.4g N (difference %.2g N)\n",
-      s.settle, settle_fe, s.duration, qd_end, qd_end < 1e-3 ? ", at rest" : "", fe_end, fe_star,
-      std::abs(fe_end - fe_star));
-  std::printf("  final x - x* = (%.3g, %.3g, %.3g) mm\n", 1e3 * (x_end - x_star)(0),
-              1e3 * (x_end - x_star)(1), 1e3 * (x_end - x_star)(2));
+      s.settle, sum.settle_fe, s.duration, sum.qd_end, sum.qd_end < 1e-3 ? ", at rest" : "",
+      sum.fe_end, sum.fe_star, std::abs(sum.fe_end - sum.fe_star));
+  std::printf("  final x - x* = (%.3g, %.3g, %.3g) mm\n", 1e3 * (sum.x_end - sum.x_star)(0),
+              1e3 * (sum.x_end - sum.x_star)(1), 1e3 * (sum.x_end - sum.x_star)(2));
   if (s.sliding()) {
     std::printf(
         "  while sliding: |f_e| >= %.4g N (contact %s), largest in-plane lag |x - x_d| = "
         "%.3g mm\n",
-        lift, lift > 0 ? "kept" : "LOST", 1e3 * lag);
+        sum.lift, sum.lift > 0 ? "kept" : "LOST", 1e3 * sum.lag);
   } else {
-    std::printf("  largest increase of V (29) between samples: %.3g\n", V_rise);
+    std::printf("  largest increase of V (29) between samples: %.3g\n", sum.V_rise);
   }
-  std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
+  std::printf("  -> %s (%zu rows)\n", path.c_str(), sum.rows);
 }
 
 void run_impedance(const sc::PandaImpedanceScenario& s, const sc::PandaModels& models, Runner r,
@@ -202,72 +150,47 @@ void run_impedance(const sc::PandaImpedanceScenario& s, const sc::PandaModels& m
   const sc::PandaImpedanceSetup setup = sc::PandaImpedanceSetup::make(s, models);
   const std::string path = csv_path(paths, s.name, r);
   ictl::CsvWriter csv(path);
-  TorqueReport torque;
-  const double flange = setup.model.kinematic_parameters()(0);  // link 7 to flange, known
-  const double tool_true = setup.plant.kinematic_parameters()(0) - flange;
-  const double mass_true = setup.plant.dynamic_parameters()(60);
-  double free_err = 0, contact_err = 0, fe_max = 0, tool_end = 0, mass_end = 0, xi_free = 0,
-         xi_contact = 0, tool_free = 0, mass_free = 0, tool_low = INFINITY;
-  std::size_t rows = 0, indefinite = 0, damped = 0;
-  const double period = 2 * M_PI / s.omega;
-  run(r, setup.plant, setup.law, setup.wall, setup.circle, s.q0, s.duration, paths,
+  const auto sum = sc::summarize_panda<sc::PandaImpedanceSummary>(
+      s, setup,
+      [&](auto&& observe) {
+        run(r, setup.plant, setup.law, setup.wall, setup.circle, s.q0, s.duration, paths, observe);
+      },
       [&](const auto& ctrl, const auto& sig) {
-        const auto& law = law_of(ctrl);
         using Law = sc::PandaImpedanceSetup::Law;
         const Law::State st = sig.controller_state.template head<Law::kStateSize>();
         auto& row = csv.begin_row();
         ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau, ctrl,
                              sig.controller_state);
-        ictl::add_impedance_columns(row, law, sig.output, st, setup.plant.dynamic_parameters(),
+        ictl::add_impedance_columns(row, sc::law_of(ctrl), sig.output, st,
+                                    setup.plant.dynamic_parameters(),
                                     setup.plant.kinematic_parameters());
         csv.end_row();
-        ++rows;
-        torque.add(sig.t, sig.output.u);
-        const double e = (sig.reference.x - sig.measurement.x).norm();
-        if (sig.t >= s.t_shift - period && sig.t < s.t_shift) {  // last free-space turn
-          free_err = std::max(free_err, e);
-          xi_free = std::max(xi_free, sig.output.xi.norm());
-        }
-        if (sig.t >= s.duration - period) {  // last turn on the wall
-          contact_err = std::max(contact_err, e);
-          xi_contact = std::max(xi_contact, sig.output.xi.norm());
-        }
-        fe_max = std::max(fe_max, sig.measurement.fe.norm());
-        indefinite += !sig.output.inertia_estimate_positive;
-        damped += sig.output.status == ictl::ControlStatus::singular_jacobian;
-        tool_end = st.theta_k_hat()(0) - flange;
-        mass_end = st.theta_d_hat()(60);
-        if (sig.t < s.t_shift) {
-          tool_free = tool_end;
-          mass_free = mass_end;
-        } else {
-          tool_low = std::min(tool_low, tool_end);
-        }
       });
+  check_end(sum.end);
   csv.close();
   std::printf("%s%s: %.1f s, %s\n", s.name.c_str(), suffix(r), s.duration, describe(r));
   std::printf(
       "  plant: the Panda holding a %.3g m tool with a payload, %.4g kg on link 7 in all "
       "(panda_tool.urdf); the law knows the bare arm and a %.3g m tool\n",
-      tool_true, mass_true, s.tool_guess);
-  torque.print();
+      sum.tool_true, sum.mass_true, s.tool_guess);
+  print_torque(sum.torque);
   std::printf("  last free-space turn: max |x_d - x| = %.3g mm, max |xi~| = %.3g mm\n",
-              1e3 * free_err, 1e3 * xi_free);
+              1e3 * sum.free_err, 1e3 * sum.xi_free);
   std::printf(
       "  last turn on the wall: max |x_d - x| = %.3g mm (the impedance yields), max |xi~| "
       "= %.3g mm, max |f_e| = %.3g N\n",
-      1e3 * contact_err, 1e3 * xi_contact, fe_max);
+      1e3 * sum.contact_err, 1e3 * sum.xi_contact, sum.fe_max);
   std::printf(
       "  tool length estimate (true %.4f m, guess %.4f): %.5f m after the free-space turns, "
       "down to %.4f on the wall, %.4f at the end\n",
-      tool_true, s.tool_guess, tool_free, tool_low, tool_end);
+      sum.tool_true, s.tool_guess, sum.tool_free, sum.tool_low, sum.tool_end);
   std::printf(
       "  link 7 mass estimate (true %.4g kg, guess %.4g): %.4g after the free-space turns, "
       "%.4g at the end\n",
-      mass_true, setup.model.dynamic_parameters()(60), mass_free, mass_end);
+      sum.mass_true, sum.mass_guess, sum.mass_free, sum.mass_end);
   std::printf("  M(q, theta_d^) not positive definite: %zu samples; J^ damped: %zu samples\n",
-              indefinite, damped);
-  std::printf("  -> %s (%zu rows)\n", path.c_str(), rows);
+              sum.indefinite, sum.damped);
+  std::printf("  -> %s (%zu rows)\n", path.c_str(), sum.rows);
 }
 
 }  // namespace

@@ -3,9 +3,17 @@
 # writes results/<scenario>.csv and results/figures/*.png at the repository root, prints a summary.
 # Extra arguments go to ictl_reproduce (e.g. --clip, --step 1e-5, a scenario name). With MuJoCo
 # installed (it is, from Debian, unless the install fails), the runs on MuJoCo are added; with
-# urdfdom, the Franka Panda scenarios (ictl_reproduce_panda).
+# urdfdom, the Franka Panda scenarios (ictl_reproduce_panda). With --sweeps (they take longer),
+# also the two example sweeps of the Python module (python/examples/sweep_*.py): tables
+# results/sweep_*.csv and maps results/figures/sweep_*.png.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+sweeps=0
+args=()
+for a in "$@"; do
+  if [[ "$a" == "--sweeps" ]]; then sweeps=1; else args+=("$a"); fi
+done
+set -- "${args[@]+"${args[@]}"}"
 "$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev gnuplot-nox libmujoco-dev libqhull-dev \
   liburdfdom-dev
 build="$root/build/release"
@@ -26,4 +34,14 @@ if cmake --build "$build" -j2 --target ictl_reproduce_panda >/dev/null 2>&1; the
 fi
 echo
 "$root/scripts/render_figures.sh" "$root/results"
+if [[ $sweeps -eq 1 ]]; then
+  "$root/scripts/install_deps.sh" pybind11-dev python3-dev python3-numpy python3-matplotlib \
+    python3-dask python3-distributed
+  cmake -S "$root" -B "$build" -DICTL_BUILD_PYTHON=ON >/dev/null
+  cmake --build "$build" -j2 --target ictl_python
+  echo
+  for s in sweep_loop_rate sweep_panda_stiffness; do
+    PYTHONPATH="$build/python" /usr/bin/python3 "$root/python/examples/$s.py" "$root/results"
+  done
+fi
 echo "CSV files in $root/results"

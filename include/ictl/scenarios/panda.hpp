@@ -84,6 +84,9 @@ struct PandaStiffnessScenario {
   double split = 0.3, epsilon = 0.01;
   Vec3 K_P = Vec3::Constant(1000), K_D = Vec3::Constant(60);
   double null_damping = 2.0, null_bound = 1.0;
+  /// The law's M_P, M_D as this fraction of the envelope's (1: the envelope; below 1 a larger
+  /// guaranteed margin and a weaker push against friction; above 1 fails (22) and is rejected).
+  double bound_scale = 1.0;
 
   double duration = 0.0;
   double step = 1e-4;  ///< plant RK4 step [s]
@@ -135,10 +138,11 @@ struct PandaStiffnessSetup {
     g.T = T;
     g.null_damping = s.null_damping;
     g.null_bound = s.null_bound;
-    const Eigen::Vector3d& P = env.M_P;  // L_P = 0.9 M_P, as [SS] (34)
+    const Eigen::Vector3d P = s.bound_scale * env.M_P;  // L_P = 0.9 M_P, as [SS] (34)
+    const Eigen::Vector3d D = s.bound_scale * env.M_D;
     const std::array<Sat, 3> sp = {Sat(0.9 * P(0), P(0)), Sat(0.9 * P(1), P(1)),
                                    Sat(0.9 * P(2), P(2))};
-    const std::array<SatD, 3> sd = {SatD(env.M_D(0)), SatD(env.M_D(1)), SatD(env.M_D(2))};
+    const std::array<SatD, 3> sd = {SatD(D(0)), SatD(D(1)), SatD(D(2))};
     const Eigen::Vector3d x0 = plant.position(plant.workspace(s.q0));
     const Eigen::Vector3d surface = x0 - Eigen::Vector3d(0, 0, s.drop);
     const Eigen::Vector3d press = surface - Eigen::Vector3d(0, 0, s.depth);
@@ -299,9 +303,12 @@ enum class PandaLoop {
 /// Runs `law` on `plant` from rest at q0 for `duration`, the torque limits clipped in the plant,
 /// calling observe(controller, signals) every 1 ms (the controller is the rate-limited one in a
 /// sampled run; signals a ClosedLoop::Signals or an ictl::Sample, whose fields are named alike).
-template <class Law, class Env, class Traj, class Observe>
+/// A sampled run reads the plant through `sensor` (a continuous one measures exactly).
+template <class Law, class Env, class Traj, class Observe,
+          class Sensor = ExactMeasurement<double, 7, 3>>
 void run_panda(PandaLoop kind, const PandaChain& plant, const Law& law, const Env& env,
-               const Traj& traj, const Vector<double, 7>& q0, double duration, Observe&& observe) {
+               const Traj& traj, const Vector<double, 7>& q0, double duration, Observe&& observe,
+               const Sensor& sensor = Sensor()) {
   const Vector<double, 7> T = chains::panda_torque_limits();
   auto go = [&](const auto& controller, auto&& simulate_loop) {
     using C = std::decay_t<decltype(controller)>;
@@ -326,7 +333,7 @@ void run_panda(PandaLoop kind, const PandaChain& plant, const Law& law, const En
       ss.period = 1e-3;
       ss.substeps = 10;
       ss.duration = duration;
-      simulate_sampled(loop, X0, ss,
+      simulate_sampled(loop, X0, ss, sensor,
                        [&](const auto& sample) { observe(loop.controller(), sample); });
     });
   }

@@ -288,15 +288,16 @@ struct SummaryOf<StiffnessScenario> {
   using type = StiffnessSummary;
 };
 
-/// Runs scenario s as `r` says, calling row_sink(loop, sig) at every logged instant (for the
-/// columns), and returns its summary; a divergence ends the run and is reported in summary.end
-/// rather than thrown, so a sweep tabulates it.
-template <class Scenario, class RowSink>
-typename SummaryOf<Scenario>::type run_summarized(const Scenario& s, const RunSettings& r,
-                                                  RowSink&& row_sink) {
+/// Runs scenario s through `runner` (a callable taking the observer(loop, sig) of the run),
+/// calling row_sink(loop, sig) at every logged instant (for the columns), and returns its
+/// summary; a divergence ends the run and is reported in summary.end rather than thrown, so a
+/// sweep tabulates it.
+template <class Scenario, class Runner, class RowSink>
+typename SummaryOf<Scenario>::type summarize(const Scenario& s, Runner&& runner,
+                                             RowSink&& row_sink) {
   typename SummaryOf<Scenario>::type summary(s);
   try {
-    run_scenario(s, r, [&](const auto& loop, const auto& sig) {
+    runner([&](const auto& loop, const auto& sig) {
       row_sink(loop, sig);
       summary.add(loop, sig);
     });
@@ -306,6 +307,14 @@ typename SummaryOf<Scenario>::type run_summarized(const Scenario& s, const RunSe
     summary.end.what = e.what();
   }
   return summary;
+}
+
+/// summarize() of the library's own simulation of s as `r` says.
+template <class Scenario, class RowSink>
+typename SummaryOf<Scenario>::type run_summarized(const Scenario& s, const RunSettings& r,
+                                                  RowSink&& row_sink) {
+  return summarize(
+      s, [&](auto&& observe) { run_scenario(s, r, observe); }, row_sink);
 }
 
 }  // namespace ictl::scenarios

@@ -1,0 +1,464 @@
+// Both laws for a user's own loop: constructed from a Model and keyword gains (the C++ validation
+// errors surface as ValueError with the same message), one tick per step() call (ictl::step),
+// the design check, the static accuracy and the torque-envelope tool.
+#include <array>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "ictl/controllers/adaptive_impedance.hpp"
+#include "ictl/controllers/fixed_period.hpp"
+#include "ictl/controllers/potentials.hpp"
+#include "ictl/controllers/saturating_stiffness.hpp"
+#include "ictl/controllers/stiffness_design.hpp"
+#include "ictl/saturation/functions.hpp"
+#include "models.hpp"
+
+namespace ictl::python {
+
+namespace {
+
+const char* status_name(ControlStatus s) {
+  switch (s) {
+    case ControlStatus::ok:
+      return "ok";
+    case ControlStatus::singular_jacobian:
+      return "singular_jacobian";
+    case ControlStatus::invalid_measurement:
+      return "invalid_measurement";
+    case ControlStatus::non_finite:
+      return "non_finite";
+  }
+  return "unknown";
+}
+
+StiffnessForm form_of(const std::string& f) {
+  if (f == "sp-sd") {
+    return StiffnessForm::sp_sd;
+  }
+  if (f == "spd") {
+    return StiffnessForm::spd;
+  }
+  throw py::value_error("form must be 'sp-sd' or 'spd', got '" + f + "'");
+}
+
+DesignRule rule_of(const std::string& r) {
+  if (r == "sufficient") {
+    return DesignRule::sufficient;
+  }
+  if (r == "remark2") {
+    return DesignRule::remark2;
+  }
+  throw py::value_error("rule must be 'sufficient' or 'remark2', got '" + r + "'");
+}
+
+template <int N>
+py::dict design_dict(const SaturationDesign<double, N>& d) {
+  py::dict r;
+  r["headroom"] = to_numpy(d.headroom);
+  r["u_M"] = d.u_M;
+  r["u_M_remark2"] = d.u_M_remark2;
+  r["demand"] = d.demand;
+  r["null_bound"] = d.null_bound;
+  r["sufficient"] = d.sufficient();
+  r["remark2"] = d.remark2();
+  r["report"] = d.report();
+  return r;
+}
+
+// Reference and measurement of one tick, from the arguments of step().
+template <int N, int M>
+Measurement<double, N, M> measurement(py::handle q, py::handle qd, py::handle x, py::handle fe,
+                                      py::handle qdd) {
+  Measurement<double, N, M> m;
+  m.q = vec<N>(q, "q");
+  m.qd = vec<N>(qd, "qd");
+  m.x = vec<M>(x, "x");
+  m.fe = vec<M>(fe, "fe", true);
+  if (!qdd.is_none()) {
+    m.qdd = vec<N>(qdd, "qdd");
+  }
+  return m;
+}
+
+template <int M>
+TaskReference<double, M> reference(py::handle x_d, py::handle xd_d, py::handle xdd_d) {
+  TaskReference<double, M> r;
+  r.x = vec<M>(x_d, "x_d");
+  r.xd = vec<M>(xd_d, "xd_d", true);
+  r.xdd = vec<M>(xdd_d, "xdd_d", true);
+  return r;
+}
+
+// {f(0), ..., f(M-1)}: the saturations need not be default-constructible.
+template <int M, class F, std::size_t... I>
+auto per_axis_impl(F&& f, std::index_sequence<I...>) {
+  return std::array<decltype(f(0)), M>{f(static_cast<int>(I))...};
+}
+template <int M, class F>
+auto per_axis(F&& f) {
+  return per_axis_impl<M>(f, std::make_index_sequence<M>{});
+}
+
+// --- [SS] -----------------------------------------------------------------------------------
+
+struct StiffnessBase {
+  virtual ~StiffnessBase() = default;
+  virtual py::dict evaluate(py::handle q, py::handle qd, py::handle x, py::handle fe,
+                            py::handle x_d, py::handle xd_d) const = 0;
+  virtual py::array_t<double> step(py::handle q, py::handle qd, py::handle x, py::handle fe,
+                                   py::handle x_d, py::handle xd_d) const = 0;
+  virtual py::dict design() const = 0;
+  virtual py::dict static_accuracy(py::handle q) const = 0;
+};
+
+template <class Model>
+struct StiffnessOf final : StiffnessBase {
+  using Sat = LinearTanhSaturation<double>;
+  using SatD = HardSaturation<double>;
+  using Law = SaturatingStiffnessController<Model, Sat, SatD>;
+  static constexpr int N = Law::N, M = Law::M;
+  Law law;
+  explicit StiffnessOf(Law l) : law(std::move(l)) {}
+
+  typename Law::Output eval(py::handle q, py::handle qd, py::handle x, py::handle fe,
+                            py::handle x_d, py::handle xd_d) const {
+    const auto m = measurement<N, M>(q, qd, x, fe, py::none());
+    const auto r = reference<M>(x_d, xd_d, py::float_(0.0));
+    typename Law::State s;
+    return ictl::step(law, m, r, s, 0.0);  // no state: one tick is one evaluation
+  }
+  py::dict evaluate(py::handle q, py::handle qd, py::handle x, py::handle fe, py::handle x_d,
+                    py::handle xd_d) const override {
+    const auto out = eval(q, qd, x, fe, x_d, xd_d);
+    py::dict d;
+    d["u"] = to_numpy(out.u);
+    d["u_x"] = to_numpy(out.u_x);
+    d["xbar"] = to_numpy(out.xbar);
+    d["status"] = status_name(out.status);
+    return d;
+  }
+  py::array_t<double> step(py::handle q, py::handle qd, py::handle x, py::handle fe, py::handle x_d,
+                           py::handle xd_d) const override {
+    return to_numpy(eval(q, qd, x, fe, x_d, xd_d).u);
+  }
+  py::dict design() const override { return design_dict(law.design()); }
+  py::dict static_accuracy(py::handle q) const override {
+    const auto a = law.static_accuracy(vec<N>(q, "q"));
+    py::dict d;
+    d["position"] = to_numpy(a.position);
+    d["force"] = to_numpy(a.force);
+    d["within_tolerance"] = a.within_tolerance();
+    d["report"] = a.report();
+    return d;
+  }
+};
+
+std::shared_ptr<StiffnessBase> make_stiffness(const ModelPtr& model, py::handle K_P, py::handle K_D,
+                                              py::handle T, py::handle M_P, py::handle M_D,
+                                              const std::string& form, const std::string& rule,
+                                              double L_ratio, double null_damping,
+                                              double posture_stiffness, py::handle posture,
+                                              double null_bound, py::handle accuracy_tolerance) {
+  std::shared_ptr<StiffnessBase> made;
+  visit_model<Rotradi<double>, Scara<double>, Chain<3>, Chain<6>, Chain<7>>(
+      *model, "ictl.SaturatingStiffness", "rotradi, scara or a chain (3, 6 or 7 joints)",
+      [&](const auto& mdl) {
+        using Model = std::decay_t<decltype(mdl)>;
+        using Impl = StiffnessOf<Model>;
+        constexpr int N = Impl::N, M = Impl::M;
+        const StiffnessForm f = form_of(form);
+        typename Impl::Law::Gains g;
+        g.form = f;
+        g.K_P = vec<M>(K_P, "K_P", true);
+        g.K_D = vec<M>(K_D, "K_D", true);
+        g.T = vec<N>(T, "T", true);
+        g.rule = rule_of(rule);
+        g.null_damping = null_damping;
+        g.posture_stiffness = posture_stiffness;
+        if (!posture.is_none()) {
+          g.posture = vec<N>(posture, "posture");
+        }
+        g.null_bound = null_bound;
+        g.accuracy_tolerance = vec<M>(accuracy_tolerance, "accuracy_tolerance", true);
+        const Vector<double, M> mp = vec<M>(M_P, "M_P", true);
+        Vector<double, M> md;
+        if (M_D.is_none()) {
+          if (f == StiffnessForm::sp_sd) {
+            throw py::value_error(
+                "ictl.SaturatingStiffness: M_D was not set (the SP-SD form (20) needs it)");
+          }
+          md = mp;  // unused by SPD (24)
+        } else {
+          md = vec<M>(M_D, "M_D", true);
+        }
+        if (!(L_ratio > 0 && L_ratio < 1)) {
+          throw py::value_error("ictl.SaturatingStiffness: L_ratio = " + std::to_string(L_ratio) +
+                                " must lie in (0, 1) (L_Pj = L_ratio M_Pj)");
+        }
+        const auto sp =
+            per_axis<M>([&](int j) { return typename Impl::Sat(L_ratio * mp(j), mp(j)); });
+        const auto sd = per_axis<M>([&](int j) { return typename Impl::SatD(md(j)); });
+        made = std::make_shared<Impl>(typename Impl::Law(mdl, g, sp, sd));
+      });
+  return made;
+}
+
+// --- [AI] -----------------------------------------------------------------------------------
+
+struct AdaptiveBase {
+  virtual ~AdaptiveBase() = default;
+  virtual py::array_t<double> step(py::handle q, py::handle qd, py::handle x, py::handle fe,
+                                   py::handle x_d, py::handle xd_d, py::handle xdd_d, double dt,
+                                   py::handle qdd) = 0;
+  virtual py::dict evaluate(py::handle q, py::handle qd, py::handle x, py::handle fe,
+                            py::handle x_d, py::handle xd_d, py::handle xdd_d,
+                            py::handle qdd) const = 0;
+  virtual void reset() = 0;
+  virtual py::object theta_d() const = 0;
+  virtual py::object theta_k() const = 0;
+  virtual py::object state() const = 0;
+};
+
+template <class Law>
+struct AdaptiveOf final : AdaptiveBase {
+  static constexpr int N = Law::N, M = Law::M;
+  Law law;
+  std::optional<typename Law::State> s;  // set at the first tick from its measurement
+  explicit AdaptiveOf(Law l) : law(std::move(l)) {}
+
+  py::array_t<double> step(py::handle q, py::handle qd, py::handle x, py::handle fe, py::handle x_d,
+                           py::handle xd_d, py::handle xdd_d, double dt, py::handle qdd) override {
+    if (!(dt > 0) || !std::isfinite(dt)) {
+      throw py::value_error("step: dt = " + std::to_string(dt) + " must be > 0");
+    }
+    const auto m = measurement<N, M>(q, qd, x, fe, qdd);
+    const auto r = reference<M>(x_d, xd_d, xdd_d);
+    if (!s) {
+      s = law.initial_state(m);
+    }
+    return to_numpy(ictl::step(law, m, r, *s, dt).u);
+  }
+  py::dict evaluate(py::handle q, py::handle qd, py::handle x, py::handle fe, py::handle x_d,
+                    py::handle xd_d, py::handle xdd_d, py::handle qdd) const override {
+    const auto m = measurement<N, M>(q, qd, x, fe, qdd);
+    const auto r = reference<M>(x_d, xd_d, xdd_d);
+    const auto st = s ? *s : law.initial_state(m);
+    const auto out = law.evaluate(m, r, st);
+    py::dict d;
+    d["u"] = to_numpy(out.u);
+    d["xi"] = to_numpy(out.xi);
+    d["zeta"] = to_numpy(out.zeta);
+    d["status"] = status_name(out.status);
+    d["inertia_estimate_positive"] = out.inertia_estimate_positive;
+    return d;
+  }
+  void reset() override { s.reset(); }
+  py::object theta_d() const override {
+    return to_numpy(s ? typename Law::DynParams(s->theta_d_hat()) : law.initial_dynamic_estimate());
+  }
+  py::object theta_k() const override {
+    return to_numpy(s ? typename Law::KinParams(s->theta_k_hat())
+                      : law.initial_kinematic_estimate());
+  }
+  py::object state() const override {
+    return s ? py::object(to_numpy(*s)) : py::object(py::none());
+  }
+};
+
+struct AdaptiveArgs {
+  py::handle K_P, M_d, B_d, K_d, K_D, Gamma_d, Gamma_k, Lambda_k;
+  double lambda, lambda_a;
+  py::handle theta_d0, theta_k0;
+  std::string potential, acceleration;
+  py::handle torque_limit, theta_d_min, theta_d_max, theta_k_min, theta_k_max;
+  py::handle posture, posture_stiffness, posture_damping;
+  double singularity;
+  bool drop_indefinite_inertia;
+};
+
+template <class Model, class Potential>
+std::shared_ptr<AdaptiveBase> make_adaptive_with(const Model& mdl, const AdaptiveArgs& a) {
+  using Law = AdaptiveImpedanceController<Model, Potential>;
+  constexpr int M = Law::M, R = Law::R, P = Law::P;
+  typename Law::Gains g;
+  g.M_d = vec<M>(a.M_d, "M_d", true);
+  g.B_d = vec<M>(a.B_d, "B_d", true);
+  g.K_d = vec<M>(a.K_d, "K_d", true);
+  g.K_D = vec<M>(a.K_D, "K_D", true);
+  g.Gamma_d = vec<P>(a.Gamma_d, "Gamma_d", true);
+  g.Gamma_k = vec<R>(a.Gamma_k, "Gamma_k", true);
+  g.Lambda_k = vec<M>(a.Lambda_k, "Lambda_k", true);
+  g.lambda = a.lambda;
+  g.lambda_a = a.lambda_a;
+  typename Law::Options o;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  auto opt = [](py::handle h, auto& field, const char* name, double fallback) {
+    using V = std::decay_t<decltype(field)>;
+    field = h.is_none() ? V::Constant(fallback) : V(vec<V::RowsAtCompileTime>(h, name, true));
+  };
+  opt(a.torque_limit, o.torque_limit, "torque_limit", inf);
+  opt(a.theta_d_min, o.theta_d_min, "theta_d_min", -inf);
+  opt(a.theta_d_max, o.theta_d_max, "theta_d_max", inf);
+  opt(a.theta_k_min, o.theta_k_min, "theta_k_min", -inf);
+  opt(a.theta_k_max, o.theta_k_max, "theta_k_max", inf);
+  opt(a.posture, o.posture, "posture", 0.0);
+  opt(a.posture_stiffness, o.posture_stiffness, "posture_stiffness", 0.0);
+  opt(a.posture_damping, o.posture_damping, "posture_damping", 0.0);
+  o.singularity = a.singularity;
+  o.drop_indefinite_inertia = a.drop_indefinite_inertia;
+  AccelerationSource acc = AccelerationSource::filtered;
+  if (a.acceleration == "measured") {
+    acc = AccelerationSource::measured;
+  } else if (a.acceleration != "filtered") {
+    throw py::value_error("acceleration must be 'filtered' or 'measured', got '" + a.acceleration +
+                          "'");
+  }
+  return std::make_shared<AdaptiveOf<Law>>(Law(mdl, Potential(vec<M>(a.K_P, "K_P", true)), g,
+                                               vec<P>(a.theta_d0, "theta_d0"),
+                                               vec<R>(a.theta_k0, "theta_k0"), acc, o));
+}
+
+std::shared_ptr<AdaptiveBase> make_adaptive(const ModelPtr& model, const AdaptiveArgs& a) {
+  std::shared_ptr<AdaptiveBase> made;
+  visit_model<TwoLinkArm<double>, Chain<3>, Chain<6>, Chain<7>>(
+      *model, "ictl.AdaptiveImpedance", "two_link_arm or a chain (3, 6 or 7 joints)",
+      [&](const auto& mdl) {
+        using Model = std::decay_t<decltype(mdl)>;
+        constexpr int M = Model::kTaskDim;
+        if (a.potential == "pd") {
+          made = make_adaptive_with<Model, PdPotential<double, M>>(mdl, a);
+        } else if (a.potential == "tanh") {
+          made = make_adaptive_with<Model, TanhPotential<double, M>>(mdl, a);
+        } else {
+          throw py::value_error("potential must be 'pd' or 'tanh', got '" + a.potential + "'");
+        }
+      });
+  return made;
+}
+
+}  // namespace
+
+void bind_controllers(py::module_& m) {
+  py::class_<StiffnessBase, std::shared_ptr<StiffnessBase>>(m, "SaturatingStiffness", R"(
+[SS]'s saturating stiffness law (9), SP-SD (20)-(22) or SPD (23)-(24), on a model with B_g, B_J
+(rotradi, scara, a chain), with s_Pj the linear-tanh saturation (34) (L_Pj = L_ratio M_Pj) and
+s_Dj the hard saturation (35). Raises ValueError when a gain is invalid, T_i <= B_gi, or the
+design fails (22)/(24) under `rule`.)")
+      .def(py::init([](const ModelPtr& model, py::handle K_P, py::handle K_D, py::handle T,
+                       py::handle M_P, py::handle M_D, const std::string& form,
+                       const std::string& rule, double L_ratio, double null_damping,
+                       double posture_stiffness, py::handle posture, double null_bound,
+                       py::handle accuracy_tolerance) {
+             return make_stiffness(model, K_P, K_D, T, M_P, M_D, form, rule, L_ratio, null_damping,
+                                   posture_stiffness, posture, null_bound, accuracy_tolerance);
+           }),
+           py::arg("model"), py::kw_only(), py::arg("K_P"), py::arg("K_D"), py::arg("T"),
+           py::arg("M_P"), py::arg("M_D") = py::none(), py::arg("form") = "sp-sd",
+           py::arg("rule") = "sufficient", py::arg("L_ratio") = 0.9, py::arg("null_damping") = 0.0,
+           py::arg("posture_stiffness") = 0.0, py::arg("posture") = py::none(),
+           py::arg("null_bound") = 0.0, py::arg("accuracy_tolerance") = 1e-3)
+      .def("step", &StiffnessBase::step, py::arg("q"), py::arg("qd"), py::arg("x"), py::arg("fe"),
+           py::arg("x_d"), py::arg("xd_d") = 0.0,
+           "One tick: the torque u of (7) for this measurement and reference")
+      .def("evaluate", &StiffnessBase::evaluate, py::arg("q"), py::arg("qd"), py::arg("x"),
+           py::arg("fe"), py::arg("x_d"), py::arg("xd_d") = 0.0,
+           "The law's output: u, u_x, xbar, status")
+      .def_property_readonly("design", &StiffnessBase::design,
+                             "The design check of (19) with (22)/(24), both readings")
+      .def("static_accuracy", &StiffnessBase::static_accuracy, py::arg("q"),
+           "The dead band against Coulomb friction at configuration q");
+
+  py::class_<AdaptiveBase, std::shared_ptr<AdaptiveBase>>(m, "AdaptiveImpedance", R"(
+[AI]'s adaptive impedance law (16)-(19), (25) with the adaptation laws (17)-(18) and the
+impedance filter (11), on a model with regressors (two_link_arm, a chain). The object holds the
+controller state, initialised at the first step() from its measurement; reset() starts again.
+Raises ValueError for an invalid or unset gain, (12) or (20) violated, or M0^ not positive
+definite.)")
+      .def(py::init([](const ModelPtr& model, py::handle K_P, py::handle M_d, py::handle B_d,
+                       py::handle K_d, py::handle K_D, py::handle Gamma_d, py::handle Gamma_k,
+                       py::handle Lambda_k, double lambda_, double lambda_a, py::handle theta_d0,
+                       py::handle theta_k0, const std::string& potential,
+                       const std::string& acceleration, py::handle torque_limit,
+                       py::handle theta_d_min, py::handle theta_d_max, py::handle theta_k_min,
+                       py::handle theta_k_max, py::handle posture, py::handle posture_stiffness,
+                       py::handle posture_damping, double singularity,
+                       bool drop_indefinite_inertia) {
+             return make_adaptive(model, AdaptiveArgs{K_P,
+                                                      M_d,
+                                                      B_d,
+                                                      K_d,
+                                                      K_D,
+                                                      Gamma_d,
+                                                      Gamma_k,
+                                                      Lambda_k,
+                                                      lambda_,
+                                                      lambda_a,
+                                                      theta_d0,
+                                                      theta_k0,
+                                                      potential,
+                                                      acceleration,
+                                                      torque_limit,
+                                                      theta_d_min,
+                                                      theta_d_max,
+                                                      theta_k_min,
+                                                      theta_k_max,
+                                                      posture,
+                                                      posture_stiffness,
+                                                      posture_damping,
+                                                      singularity,
+                                                      drop_indefinite_inertia});
+           }),
+           py::arg("model"), py::kw_only(), py::arg("K_P"), py::arg("M_d"), py::arg("B_d"),
+           py::arg("K_d"), py::arg("K_D"), py::arg("Gamma_d"), py::arg("Gamma_k"),
+           py::arg("Lambda_k"), py::arg("lambda_"), py::arg("lambda_a"), py::arg("theta_d0"),
+           py::arg("theta_k0"), py::arg("potential") = "pd", py::arg("acceleration") = "filtered",
+           py::arg("torque_limit") = py::none(), py::arg("theta_d_min") = py::none(),
+           py::arg("theta_d_max") = py::none(), py::arg("theta_k_min") = py::none(),
+           py::arg("theta_k_max") = py::none(), py::arg("posture") = py::none(),
+           py::arg("posture_stiffness") = py::none(), py::arg("posture_damping") = py::none(),
+           py::arg("singularity") = 0.01, py::arg("drop_indefinite_inertia") = false)
+      .def("step", &AdaptiveBase::step, py::arg("q"), py::arg("qd"), py::arg("x"), py::arg("fe"),
+           py::arg("x_d"), py::arg("xd_d") = 0.0, py::arg("xdd_d") = 0.0, py::arg("dt"),
+           py::arg("qdd") = py::none(),
+           "One tick (ictl::step): the torque for this measurement; the state advances by dt")
+      .def("evaluate", &AdaptiveBase::evaluate, py::arg("q"), py::arg("qd"), py::arg("x"),
+           py::arg("fe"), py::arg("x_d"), py::arg("xd_d") = 0.0, py::arg("xdd_d") = 0.0,
+           py::arg("qdd") = py::none(),
+           "The law's output at the current state, without advancing it")
+      .def("reset", &AdaptiveBase::reset, "Back to the initial estimates at the next step()")
+      .def_property_readonly("theta_d", &AdaptiveBase::theta_d, "theta_d^, the dynamic estimates")
+      .def_property_readonly("theta_k", &AdaptiveBase::theta_k, "theta_k^, the kinematic estimates")
+      .def_property_readonly("state", &AdaptiveBase::state,
+                             "The packed controller state (None before the first step)");
+
+  m.def(
+      "tune",
+      [](const ModelPtr& model, py::handle T, const std::string& form, py::handle weights,
+         py::handle split, double epsilon, double null_bound) {
+        py::dict r;
+        visit_model<Rotradi<double>, Scara<double>, Chain<3>, Chain<6>, Chain<7>>(
+            *model, "ictl.tune", "rotradi, scara or a chain (3, 6 or 7 joints)",
+            [&](const auto& mdl) {
+              using Model = std::decay_t<decltype(mdl)>;
+              constexpr int N = Model::kDof, M = Model::kTaskDim;
+              const auto e = stiffness_envelope<double, N, M>(
+                  vec<N>(T, "T", true), mdl.gravity_bound(), mdl.jacobian_bound(), form_of(form),
+                  vec<M>(weights, "weights", true), vec<M>(split, "split", true), epsilon,
+                  null_bound);
+              r["M_P"] = to_numpy(e.M_P);
+              r["M_D"] = to_numpy(e.M_D);
+              r["margin"] = to_numpy(e.margin);
+              r["design"] = design_dict(e.design);
+              r["report"] = e.report();
+            });
+        return r;
+      },
+      py::arg("model"), py::kw_only(), py::arg("T"), py::arg("form") = "sp-sd",
+      py::arg("weights") = 1.0, py::arg("split") = 0.3, py::arg("epsilon") = 0.01,
+      py::arg("null_bound") = 0.0,
+      "The torque envelope (ictl_tune): the largest M_P, M_D with |u_i| < T_i guaranteed, and "
+      "the guaranteed margin per joint");
+}
+
+}  // namespace ictl::python
