@@ -123,6 +123,26 @@ add_library(ictl_warnings INTERFACE)
 target_compile_options(ictl_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${ICTL_WERROR}>:-Werror>)
 
+# The Python module: found first, so the tests know whether it is there.
+set(ICTL_HAVE_PYTHON OFF)
+if(ICTL_BUILD_PYTHON AND ICTL_SANITIZE)
+  message(STATUS "ictl: no Python module in a sanitizer build (the interpreter is not instrumented)")
+elseif(ICTL_BUILD_PYTHON)
+  # Debian's interpreter (with python3-numpy and the other Debian Python packages) unless told
+  # otherwise: another python3 first on PATH would not see them.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+    set(ICTL_HAVE_PYTHON ON)
+  else()
+    message(STATUS "ictl: pybind11, Python 3 or NumPy not found, no Python module "
+                   "(apt-get install pybind11-dev python3-dev python3-numpy)")
+  endif()
+endif()
+
 if(ICTL_BUILD_TESTS)
   enable_testing()  # before the examples: two of them run as tests
 endif()
@@ -135,22 +155,8 @@ if(ICTL_BUILD_TESTS)
   endif()
   add_subdirectory(tests)
 endif()
-if(ICTL_BUILD_PYTHON AND ICTL_SANITIZE)
-  message(STATUS "ictl: no Python module in a sanitizer build (the interpreter is not instrumented)")
-elseif(ICTL_BUILD_PYTHON)
-  # Debian's interpreter (with python3-numpy and the other Debian Python packages) unless told
-  # otherwise: another python3 first on PATH would not see them.
-  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3)
-  endif()
-  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
-  find_package(pybind11 CONFIG QUIET)
-  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
-    add_subdirectory(python)
-  else()
-    message(STATUS "ictl: pybind11, Python 3 or NumPy not found, no Python module "
-                   "(apt-get install pybind11-dev python3-dev python3-numpy)")
-  endif()
+if(ICTL_HAVE_PYTHON)
+  add_subdirectory(python)
 endif()
 if(ICTL_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

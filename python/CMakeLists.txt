@@ -19,8 +19,7 @@ endif()
 set(_pkg "${CMAKE_CURRENT_BINARY_DIR}/ictl")
 set_target_properties(_ictl PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_pkg}")
 file(GLOB _ictl_py CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ictl/*.py")
-# The package's Python files next to the extension, and where the robot models are: the source
-# tree for the build, the installed share/ictl for an install.
+# The package's Python files next to the extension.
 set(_copies)
 foreach(f IN LISTS _ictl_py)
   get_filename_component(n "${f}" NAME)
@@ -28,14 +27,25 @@ foreach(f IN LISTS _ictl_py)
                      DEPENDS "${f}" VERBATIM)
   list(APPEND _copies "${_pkg}/${n}")
 endforeach()
+# Where `cmake --install` puts the package: relative to the prefix, where the interpreter looks
+# for a prefix's packages (lib/python3.X/dist-packages on Debian: /usr/local is on its path).
+get_filename_component(_site_kind "${Python3_SITEARCH}" NAME)  # dist-packages or site-packages
+set(ICTL_PYTHON_INSTALL_DIR
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_site_kind}" CACHE PATH
+    "Where `cmake --install` puts the Python package ictl (relative: under the prefix)")
+# The package finds the robot models relative to itself: the source tree from the build tree,
+# <prefix>/share/ictl from an install.
 set(ICTL_PY_MODEL_DIR "${PROJECT_SOURCE_DIR}/models")
 configure_file(paths.py.in "${_pkg}/_paths.py" @ONLY)
-set(ICTL_PY_MODEL_DIR "${CMAKE_INSTALL_PREFIX}/${ICTL_MODEL_DIR}")
+if(IS_ABSOLUTE "${ICTL_PYTHON_INSTALL_DIR}")
+  set(ICTL_PY_MODEL_DIR "${CMAKE_INSTALL_PREFIX}/${ICTL_MODEL_DIR}")
+else()
+  file(RELATIVE_PATH ICTL_PY_MODEL_DIR "/prefix/${ICTL_PYTHON_INSTALL_DIR}/ictl"
+       "/prefix/${ICTL_MODEL_DIR}")
+endif()
 configure_file(paths.py.in "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py" @ONLY)
 add_custom_target(ictl_python ALL DEPENDS ${_copies} _ictl)
 
-set(ICTL_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH
-    "Where `cmake --install` puts the Python package ictl (default: the interpreter's site-packages)")
 install(TARGETS _ictl LIBRARY DESTINATION "${ICTL_PYTHON_INSTALL_DIR}/ictl" COMPONENT python)
 install(FILES ${_ictl_py} "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py"
         DESTINATION "${ICTL_PYTHON_INSTALL_DIR}/ictl" COMPONENT python)

@@ -57,6 +57,8 @@ py::dict torque_dict(const sc::PandaTorqueReport& t, py::dict d) {
   return d;
 }
 
+}  // namespace
+
 py::dict summary_dict(const sc::PandaStiffnessSummary& s) {
   py::dict d;
   d["rows"] = s.rows;
@@ -98,17 +100,6 @@ py::dict summary_dict(const sc::PandaImpedanceSummary& s) {
   d["damped"] = s.damped;
   return torque_dict(s.torque, d);
 }
-
-template <class Summary>
-py::tuple result(ColumnTable& table, const Summary& sum) {
-  py::dict d = summary_dict(sum);
-  for (auto kv : end_dict(sum.end)) {
-    d[kv.first] = kv.second;
-  }
-  return py::make_tuple(table.to_dict(), d);
-}
-
-}  // namespace
 
 void bind_panda(py::module_& m) {
   using S = sc::PandaStiffnessScenario;
@@ -200,7 +191,7 @@ void bind_panda(py::module_& m) {
                 }
               });
         }();
-        return result(table, sum);
+        return py::make_tuple(table.to_dict(), summary_with_end(sum));
       },
       py::arg("scenario"), py::arg("loop") = "sampled", py::arg("sensor") = py::none(),
       py::arg("columns") = true, py::arg("urdf_dir"));
@@ -229,7 +220,7 @@ void bind_panda(py::module_& m) {
                 }
               });
         }();
-        return result(table, sum);
+        return py::make_tuple(table.to_dict(), summary_with_end(sum));
       },
       py::arg("scenario"), py::arg("loop") = "sampled", py::arg("sensor") = py::none(),
       py::arg("columns") = true, py::arg("urdf_dir"));

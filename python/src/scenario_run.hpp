@@ -8,6 +8,11 @@
 #include "common.hpp"
 #include "ictl/scenarios/runner.hpp"
 
+namespace ictl::scenarios {
+struct PandaStiffnessSummary;
+struct PandaImpedanceSummary;
+}  // namespace ictl::scenarios
+
 namespace ictl::python {
 
 /// A vector member of a scenario as a read/write numpy property (assign a whole vector, or a
@@ -23,6 +28,8 @@ void vec_property(py::class_<C>& cls, const char* name, V C::*member, const char
 /// The figures of a run's summary (defined with each scenario's bindings).
 py::dict summary_dict(const scenarios::ImpedanceSummary& s);
 py::dict summary_dict(const scenarios::StiffnessSummary& s);
+py::dict summary_dict(const scenarios::PandaStiffnessSummary& s);
+py::dict summary_dict(const scenarios::PandaImpedanceSummary& s);
 
 /// The figures of a summary and how the run ended, in one dict.
 template <class Summary>

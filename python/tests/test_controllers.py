@@ -148,6 +148,13 @@ def test_stiffness_law_step_and_design_check():
     assert np.all(np.abs(u) < [150, 15, 130])
     out = law.evaluate(q, np.zeros(3), sc.position(q), 0.0, sc.position(q))
     assert out["status"] == "ok" and np.allclose(out["xbar"], 0)
+    # The SCARA's Coulomb friction leaves a dead band (docs/reliability.md), finite and positive.
+    a = law.static_accuracy(q)
+    assert np.all(np.isfinite(a["position"])) and np.all(a["force"] > 0)
+    assert "dead band" in a["report"]
+    # A faulty reading gets the safe command and says so.
+    bad = law.evaluate(np.array([np.nan, 0, 0]), np.zeros(3), sc.position(q), 0.0, sc.position(q))
+    assert bad["status"] == "invalid_measurement" and np.all(np.isfinite(bad["u"]))
     # A wrong shape is a ValueError, a non-numeric input a TypeError; never a crash.
     with pytest.raises(ValueError, match=r"q must have shape \(3,\)"):
         law.step(np.zeros(4), np.zeros(3), np.zeros(3), 0.0, np.zeros(3))

@@ -131,3 +131,34 @@ def test_panda_press_holds_the_paper_equilibrium():
     p.bound_scale = 1.5  # beyond the envelope: (22) fails and the law refuses
     with pytest.raises(ValueError, match="do not guarantee"):
         ictl.run(p)
+
+
+def test_scenario_options_equal_the_programs_options(reproduce_csv):
+    # The Tanh(P)D potential and the Coulomb-free plant, set on the object as the program's flags.
+    header, data = read_csv(reproduce_csv("impedance_t1_lissajous", "--duration", "1",
+                                          "--potential", "tanh", "--no-coulomb"))
+    s = ictl.scenario("impedance_t1_lissajous")
+    s.duration, s.potential, s.coulomb_friction = 1.0, "tanh", False
+    r = ictl.run(s)
+    for i, n in enumerate(header):
+        assert np.array_equal(r.columns[n], data[:, i]), n
+    with pytest.raises(ValueError, match="potential must be"):
+        s.potential = "quadratic"
+
+
+@pytest.mark.skipif(not ictl.have_urdf, reason="built without urdfdom")
+def test_panda_adaptive_scenario_runs_in_both_loops():
+    s = ictl.scenario("panda_impedance_tool")
+    s.duration = 2.0
+    for loop in ("sampled", "continuous"):
+        r = ictl.run(s, loop=loop)
+        assert not r.summary["diverged"]
+        assert r.summary["rows"] == 2001 and len(r["t"]) == 2001
+        assert np.all(np.abs(r.matrix("u")) <= [87, 87, 87, 87, 12, 12, 12])
+        assert r.summary["tool_true"] == pytest.approx(0.1)
+        if loop == "sampled":  # the 1000 N m/s rate limit acts at ticks
+            assert r.summary["torque_rate"] <= 1000 * (1 + 1e-9)
+    with pytest.raises(ValueError, match="loop must be"):
+        ictl.run(s, loop="mujoco")
+    with pytest.raises(ValueError, match="1 kHz"):
+        ictl.run(s, period=1e-3)

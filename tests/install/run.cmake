@@ -39,3 +39,28 @@ if(EXISTS "${work}/prefix/share/cmake/ictl/ictlUrdfTargets.cmake")
   endif()
   run("${work}/consumer/urdf_app")
 endif()
+# The Python package, where it was built: importable from the prefix alone, its models found
+# there, a scenario run, and the ictl-sweep command.
+if(ICTL_PYTHON)
+  file(GLOB_RECURSE _paths "${work}/prefix/*_paths.py")
+  list(FILTER _paths INCLUDE REGEX "/ictl/_paths\\.py$")
+  list(LENGTH _paths n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "the Python package was not installed under the prefix (found: ${_paths})")
+  endif()
+  get_filename_component(_pkg "${_paths}" DIRECTORY)
+  get_filename_component(_site "${_pkg}" DIRECTORY)
+  set(ENV{PYTHONPATH} "${_site}")
+  # (no semicolons in the code: CMake would split the argument there)
+  run(${ICTL_PYTHON} -c "import os, ictl
+assert os.path.realpath(ictl.model_dir()) == os.path.realpath('${work}/prefix/share/ictl'), ictl.model_dir()
+s = ictl.scenario('stiffness_t1_scara')
+s.duration = 0.5
+r = ictl.run(s, columns=False)
+assert not r.summary['diverged'] and r.summary['margin'] > 0
+if ictl.have_urdf:
+    a = ictl.chain(ictl.load_urdf(ictl.model_dir() + '/urdf/panda.urdf', 'panda_link0', 'panda_link8'))
+    assert a.dof == 7
+print('python: ictl', ictl.__version__, 'from', os.path.dirname(ictl.__file__))")
+  run("${work}/prefix/bin/ictl-sweep" --help)
+endif()
