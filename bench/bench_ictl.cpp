@@ -13,6 +13,7 @@
 #include <random>
 
 #include "ictl/ictl.hpp"
+#include "ictl/scenarios/runner.hpp"
 #include "peers/dynamic_eigen.hpp"
 #include "support/allocation_counter.hpp"
 #ifdef ICTL_BENCH_HAVE_KDL
@@ -512,9 +513,24 @@ void BM_Scenario(benchmark::State& state, Scenario scenario) {
   state.counters["sim_s/wall_s"] = benchmark::Counter(
       scenario.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-#define ICTL_SCENARIO_BENCH(name)                               \
-  BENCHMARK_CAPTURE(BM_Scenario, name, ictl::scenarios::name()) \
-      ->Unit(benchmark::kMillisecond)                           \
+// The same run with its summary (scenarios/runner.hpp): what ictl_reproduce prints and what
+// ictl.run returns from Python (the baseline of the Python module's overhead).
+template <class Scenario>
+void BM_ScenarioSummary(benchmark::State& state, Scenario scenario) {
+  std::size_t rows = 0;
+  timed(state, [&](int) {
+    rows += ictl::scenarios::run_summarized(scenario, ictl::scenarios::RunSettings{},
+                                            [](const auto&, const auto&) {})
+                .rows;
+  });
+  benchmark::DoNotOptimize(rows);
+}
+#define ICTL_SCENARIO_BENCH(name)                                      \
+  BENCHMARK_CAPTURE(BM_Scenario, name, ictl::scenarios::name())        \
+      ->Unit(benchmark::kMillisecond)                                  \
+      ->MinTime(1.0);                                                  \
+  BENCHMARK_CAPTURE(BM_ScenarioSummary, name, ictl::scenarios::name()) \
+      ->Unit(benchmark::kMillisecond)                                  \
       ->MinTime(1.0)
 ICTL_SCENARIO_BENCH(impedance_t1_lissajous);
 ICTL_SCENARIO_BENCH(impedance_t2_ring);

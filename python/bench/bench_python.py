@@ -8,7 +8,7 @@
 3. sweeps: runs per second on 1 and 2 workers, in-process (threads) and on a Dask LocalCluster,
    and the cluster's overhead per run (runs of zero duration).
 
-    python3 bench_python.py BENCH_ICTL ICTL_REPRODUCE
+    python3 bench_python.py ICTL_BENCH ICTL_REPRODUCE   (build/test/bench/ictl_bench, build/test/examples/ictl_reproduce)
 """
 import json
 import os
@@ -34,14 +34,19 @@ def best_of(f, repeat=7):
 
 
 def cpp(bench, pattern):
-    out = subprocess.run([bench, f"--benchmark_filter={pattern}", "--benchmark_format=json",
-                          "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true"],
-                         capture_output=True, text=True, check=True).stdout
+    """Median real time [s] of each benchmark matching `pattern`, by name (without its
+    /min_time suffix)."""
+    with tempfile.NamedTemporaryFile(suffix=".json") as f:
+        subprocess.run([bench, f"--benchmark_filter={pattern}", f"--benchmark_out={f.name}",
+                        "--benchmark_out_format=json", "--benchmark_repetitions=3",
+                        "--benchmark_report_aggregates_only=true"],
+                       capture_output=True, text=True, check=True)
+        data = json.load(open(f.name))
     res = {}
-    for b in json.loads(out)["benchmarks"]:
+    for b in data["benchmarks"]:
         if b.get("aggregate_name") == "median":
             scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
-            res[b["run_name"]] = b["real_time"] * scale
+            res[b["run_name"].split("/min_time")[0]] = b["real_time"] * scale
     return res
 
 
@@ -86,10 +91,10 @@ def step_overhead(bench):
 
 def whole_runs(bench, reproduce):
     names = ["impedance_t1_lissajous", "stiffness_t1_rotradi", "stiffness_t2_scara"]
-    c = cpp(bench, "^BM_Scenario/(" + "|".join(names) + ")$")
-    print("\n| scenario | C++ BM_Scenario (no output) | ictl.run, columns=False | "
-          "ictl.run (columns) | ictl_reproduce (CSV, process) |")
-    print("|---|---|---|---|---|")
+    c = cpp(bench, "^BM_Scenario(Summary)?/(" + "|".join(names) + ")/")
+    print("\n| scenario | C++ run (BM_Scenario) | C++ run + summary (BM_ScenarioSummary) | "
+          "ictl.run, columns=False | ictl.run (columns) | ictl_reproduce (CSV, process) |")
+    print("|---|---|---|---|---|---|")
     for name in names:
         s = ictl.scenario(name)
         t_no = best_of(lambda: ictl.run(s, columns=False))[1]
@@ -97,9 +102,9 @@ def whole_runs(bench, reproduce):
         with tempfile.TemporaryDirectory() as d:
             t_prog = best_of(lambda: subprocess.run([reproduce, "--out", d, name], check=True,
                                                     stdout=subprocess.DEVNULL), 5)[1]
-        ref = c[f"BM_Scenario/{name}"]
-        print(f"| `{name}` | {ref * 1e3:.1f} ms | {t_no * 1e3:.1f} ms ({100 * (t_no / ref - 1):+.1f} %)"
-              f" | {t_cols * 1e3:.1f} ms | {t_prog * 1e3:.1f} ms |")
+        bare, ref = c[f"BM_Scenario/{name}"], c[f"BM_ScenarioSummary/{name}"]
+        print(f"| `{name}` | {bare * 1e3:.1f} ms | {ref * 1e3:.1f} ms | {t_no * 1e3:.1f} ms "
+              f"({100 * (t_no / ref - 1):+.1f} %) | {t_cols * 1e3:.1f} ms | {t_prog * 1e3:.1f} ms |")
 
 
 def scaling():

@@ -9,7 +9,7 @@ A parameter is named by what it sets:
 - ``loop``: the Panda's loop ("sampled", "continuous") or "mujoco" for a paper scenario;
 - anything else: a field of the scenario object, with dots for nested fields
   (``K_P``, ``gains.Gamma_d``, ``bound_scale``, ``plant_dynamics``); a scalar given for a vector
-  field sets every component;
+  field sets every component; an enum field (``form``, ``rule``) takes its name (``remark2``);
 - a name ending in ``*`` scales the scenario's own value instead (``gains.Gamma_d*`` = 0.1 is a
   tenth of the paper's Gamma_d).
 
@@ -70,8 +70,17 @@ def _set_path(obj, path, value, scale):
         obj = getattr(obj, p)
     if not hasattr(obj, leaf):
         raise ValueError(f"the scenario has no field {path!r}")
-    if scale:
-        value = np.asarray(getattr(obj, leaf)) * value
+    current = getattr(obj, leaf)
+    members = getattr(type(current), "__members__", None)
+    if members is not None:  # an enum field (form, rule): by name or by value
+        if isinstance(value, str):
+            if value not in members:
+                raise ValueError(f"{path} must be one of {', '.join(members)}, got {value!r}")
+            value = members[value]
+        else:
+            value = type(current)(int(value))
+    elif scale:
+        value = np.asarray(current) * value
     setattr(obj, leaf, value)
 
 
@@ -128,7 +137,7 @@ def run_row(spec):
         if "sensor" in options:
             row.setdefault("sensor.seed", options["sensor"].seed)
         r = run(s, columns=False, **options)
-    except ValueError as e:
+    except (ValueError, TypeError) as e:
         row["error"] = str(e)
         return row
     row["error"] = ""
