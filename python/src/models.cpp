@@ -89,8 +89,12 @@ scara() or chain().)")
                              })
       .def_property_readonly("tool", [](const ChainDescription& d) { return to_numpy(d.tool); })
       .def("__repr__", [](const ChainDescription& d) {
+        std::size_t moving = 0;
+        for (const auto& j : d.joints) {
+          moving += j.kind != JointKind::fixed;
+        }
         return "<ictl.ChainDescription " + d.name + ": " + std::to_string(d.joints.size()) +
-               " joints>";
+               " joints, " + std::to_string(moving) + " moving>";
       });
 
   m.def(

@@ -212,3 +212,36 @@ def test_both_laws_on_a_urdf_arm():
     u = ai.step(q, np.zeros(7), x, 0.0, x, dt=1e-3)
     assert np.all(np.abs(u) <= T)
     assert np.allclose(u, m.gravity(q), atol=1e-6)  # at rest on the path: gravity only
+
+
+def test_the_remaining_bindings():
+    rot = ictl.rotradi()
+    assert rot.jacobian_bound().shape == (3,) and "rotradi" in repr(rot)
+    assert ictl.two_link_arm().jacobian_bound() is None
+    d = ictl.load_urdf(f"{ictl.model_dir()}/urdf/panda.urdf", "panda_link0", "panda_link8")
+    assert d.name == "panda" and d.tool.shape == (3,) and "7 moving" in repr(d)
+    assert not ictl.Sensor().active and ictl.Sensor(delay=2).active
+    law = ictl.AdaptiveImpedance(ictl.two_link_arm(), **PAPER_AI)
+    q = np.array([0.0, math.pi / 2])
+    out = law.evaluate(q, np.zeros(2), ictl.two_link_arm().position(q), 0.0, [0.35, -0.4])
+    assert out["status"] == "ok" and out["inertia_estimate_positive"] and out["u"].shape == (2,)
+    with pytest.raises(ValueError, match="dt"):
+        law.step(q, np.zeros(2), ictl.two_link_arm().position(q), 0.0, [0.35, -0.4], dt=0.0)
+
+
+@pytest.mark.parametrize("name", ictl.scenario_names())
+def test_every_scenario_field_reads_and_writes_back(name):
+    s = ictl.scenario(name)
+    fields = [f for f in dir(type(s)) if isinstance(getattr(type(s), f), property)]
+    assert len(fields) > 5
+    for f in fields:
+        v = getattr(s, f)
+        try:
+            setattr(s, f, v)
+        except AttributeError:  # read-only (robot, tracking)
+            continue
+        w = getattr(s, f)
+        if isinstance(v, np.ndarray):
+            assert np.array_equal(v, w), f
+        elif not (isinstance(v, float) and math.isnan(v)):
+            assert v == w or hasattr(v, "M_d"), f  # the gains object is a reference

@@ -162,3 +162,21 @@ def test_panda_adaptive_scenario_runs_in_both_loops():
         ictl.run(s, loop="mujoco")
     with pytest.raises(ValueError, match="1 kHz"):
         ictl.run(s, period=1e-3)
+
+
+@pytest.mark.skipif(not ictl.have_mujoco, reason="built without MuJoCo")
+def test_mujoco_runner_runs_the_adaptive_law():
+    s = ictl.scenario("impedance_t1_lissajous")
+    s.duration = 0.5
+    r = ictl.run(s, loop="mujoco")
+    assert not r.summary["diverged"] and r.summary["rows"] == 501
+    with pytest.raises(ValueError, match="exact readings"):
+        ictl.run(s, loop="mujoco", period=1e-3)
+
+
+@pytest.mark.skipif(not ictl.have_urdf, reason="built without urdfdom")
+def test_panda_slide_keeps_contact():
+    s = ictl.scenario("panda_stiffness_slide")
+    s.duration = 5.0  # settle, then 2 s of the slide
+    r = ictl.run(s, columns=False)
+    assert not r.summary["diverged"] and r.summary["lift"] > 0
