@@ -131,6 +131,9 @@ def test_panda_press_holds_the_paper_equilibrium():
     p.bound_scale = 1.5  # beyond the envelope: (22) fails and the law refuses
     with pytest.raises(ValueError, match="do not guarantee"):
         ictl.run(p)
+    p.bound_scale = 0.0
+    with pytest.raises(ValueError, match="bound_scale = 0 must be > 0"):
+        ictl.run(p)
 
 
 def test_scenario_options_equal_the_programs_options(reproduce_csv):

@@ -127,6 +127,10 @@ struct PandaStiffnessSetup {
   Eigen::Vector3d x_press;
 
   static PandaStiffnessSetup make(const PandaStiffnessScenario& s, const PandaModels& m) {
+    if (!(s.bound_scale > 0)) {
+      ictl::detail::fail("ictl::scenarios::PandaStiffnessSetup: bound_scale = ", s.bound_scale,
+                         " must be > 0");
+    }
     const PandaChain plant = panda_plant(m);
     const Vector<double, 7> T = chains::panda_torque_limits();
     const auto env = stiffness_envelope<double, 7, 3>(
