@@ -14,7 +14,9 @@ endif()
 option(ICTL_BUILD_TESTS "Build the GoogleTest suite" ${_ictl_top})
 option(ICTL_BUILD_EXAMPLES "Build the example and reproduction programs" ${_ictl_top})
 option(ICTL_BUILD_BENCHMARKS "Build the Google Benchmark programs (if benchmark is found)" ${_ictl_top})
-option(ICTL_BUILD_PYTHON "Build the Python module ictl (if pybind11, Python 3 and NumPy are found)" ${_ictl_top})
+# The Python module compiles a C++ extension (about 3 min on 2 cores): built only when asked for,
+# so configuring, building and installing the header-only library compiles nothing of it.
+option(ICTL_BUILD_PYTHON "Build the Python module ictl (needs pybind11, Python 3 and NumPy)" OFF)
 option(ICTL_WERROR "Treat compiler warnings as errors" OFF)
 option(ICTL_SANITIZE "The build runs under AddressSanitizer/UBSan (the allocation counter then counts operator new only)" OFF)
 option(ICTL_EIGEN_NO_MALLOC "Build the tests with EIGEN_RUNTIME_NO_MALLOC (Eigen asserts on allocation in guarded scopes)" OFF)
@@ -138,8 +140,8 @@ elseif(ICTL_BUILD_PYTHON)
   if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
     set(ICTL_HAVE_PYTHON ON)
   else()
-    message(STATUS "ictl: pybind11, Python 3 or NumPy not found, no Python module "
-                   "(apt-get install pybind11-dev python3-dev python3-numpy)")
+    message(FATAL_ERROR "ictl: ICTL_BUILD_PYTHON=ON needs pybind11, Python 3 and NumPy "
+                        "(apt-get install pybind11-dev python3-dev python3-numpy)")
   endif()
 endif()
 

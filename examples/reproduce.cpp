@@ -2,6 +2,7 @@
 // short summary of each run. No control math lives here: it picks a scenario, runs it, logs it.
 //
 //   ictl_reproduce [OPTION...] [all | SCENARIO...]     (ictl_reproduce --help lists the options)
+#include <Eigen/LU>  // det J of the singularity map
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -16,8 +16,9 @@ done
 set -- "${args[@]+"${args[@]}"}"
 "$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev gnuplot-nox libmujoco-dev libqhull-dev \
   liburdfdom-dev
+source "$root/scripts/build_env.sh"
 build="$root/build/release"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DICTL_BUILD_TESTS=OFF \
+cmake -S "$root" -B "$build" "${ictl_cmake_args[@]}" -DCMAKE_BUILD_TYPE=Release -DICTL_BUILD_TESTS=OFF \
   -DICTL_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2 --target ictl_reproduce
 echo

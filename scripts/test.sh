@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
-# Builds everything with warnings as errors (the library's programs, tests, benchmarks and the
+# Builds with warnings as errors what the tests run (the library's programs, the tests and the
 # Python module) and runs the whole test suite with ctest (the Python tests with pytest among
-# them). Installs what is missing first.
+# them). Installs what is missing first; ends with how long it took. The benchmarks are built by
+# scripts/bench.sh, and in CI by scripts/lint.sh --ci.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev libbenchmark-dev \
-  liborocos-kdl-dev libmujoco-dev libqhull-dev doxygen liburdfdom-dev libkdl-parser-dev \
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-dask \
-  python3-distributed
+"$root/scripts/install_deps.sh" cmake make g++ ccache libeigen3-dev googletest libgtest-dev \
+  liborocos-kdl-dev libmujoco-dev libqhull-dev doxygen liburdfdom-dev \
+  libkdl-parser-dev pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib \
+  python3-dask python3-distributed
+source "$root/scripts/build_env.sh"
 build="$root/build/test"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DICTL_WERROR=ON >/dev/null
+cmake -S "$root" -B "$build" "${ictl_cmake_args[@]}" -DCMAKE_BUILD_TYPE=Release -DICTL_WERROR=ON \
+  -DICTL_BUILD_PYTHON=ON -DICTL_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2
+echo "test: build and every test in $(ictl_elapsed)"

@@ -6,9 +6,11 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh" cmake make g++ libeigen3-dev googletest libgtest-dev
+source "$root/scripts/build_env.sh"
 build="$root/build/sanitizers"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1" \
+cmake -S "$root" -B "$build" "${ictl_cmake_args[@]}" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1" \
   -DICTL_SANITIZE=ON -DICTL_EIGEN_NO_MALLOC=ON -DICTL_BUILD_BENCHMARKS=OFF -DICTL_BUILD_EXAMPLES=OFF -DICTL_WERROR=ON >/dev/null
 cmake --build "$build" -j2
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$build" --output-on-failure -j2
+echo "test_sanitized: build and tests in $(ictl_elapsed)"

@@ -16,6 +16,7 @@ function(ictl_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+ictl_test(test_linalg)
 ictl_test(test_two_link_arm)
 ictl_test(test_adaptive_impedance)
 ictl_test(test_lyapunov)

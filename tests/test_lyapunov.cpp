@@ -17,6 +17,7 @@
 // kinematic-uncertainty run uses Gamma_d / 10 (det ratio >= 0.12).
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>  // inverse of the 2 x 2 Jacobian
 #include <algorithm>
 #include <cmath>
 

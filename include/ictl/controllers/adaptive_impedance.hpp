@@ -34,11 +34,8 @@
 #include <limits>
 #include <string>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-
 #include "ictl/controllers/potentials.hpp"
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/models/concept.hpp"
@@ -297,7 +294,7 @@ class AdaptiveImpedanceController {
 
     const JacobianType Jh = model_.jacobian(ws, thk);
     const JointMatrix M0 = model_.inertia(ws, theta_d0_);
-    const JointMatrix M0_inv = M0.inverse();
+    const JointMatrix M0_inv = linalg::inverse_symmetric(M0);
 
     out.xi = ref.x - m.x - x_fe;            // (10)
     out.zeta = ref.xd - Jh * m.qd - xd_fe;  // zeta^ = xd_d - xd^ - xd_fe
@@ -458,7 +455,7 @@ class AdaptiveImpedanceController {
         const Scalar ratio = c / eps;
         A.diagonal().array() += (Scalar(1) - ratio * ratio) * eps * eps * A.trace() / Scalar(M);
       }
-      return MJt * A.ldlt().solve(v);
+      return MJt * linalg::solve_symmetric(A, v);
     } else {
       static_cast<void>(M0_inv);
       if (c >= eps) {
@@ -467,14 +464,14 @@ class AdaptiveImpedanceController {
           return JointVector(J(1, 1) * v(0) - J(0, 1) * v(1), J(0, 0) * v(1) - J(1, 0) * v(0)) /
                  det;
         } else {
-          return J.partialPivLu().solve(v);
+          return linalg::solve(J, v);
         }
       }
       status = ControlStatus::singular_jacobian;
       const Scalar ratio = c / eps;
       const Scalar mu2 = (Scalar(1) - ratio * ratio) * eps * eps * F;
       const JointMatrix A = J.transpose() * J + mu2 * JointMatrix::Identity();
-      return A.ldlt().solve(J.transpose() * v);
+      return linalg::solve_symmetric(A, J.transpose() * v);
     }
   }
 
@@ -483,8 +480,7 @@ class AdaptiveImpedanceController {
     if constexpr (N == 2) {
       return (A(0, 0) > 0) & (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0) > 0);
     } else {
-      const Eigen::LLT<JointMatrix> llt(A);
-      return llt.info() == Eigen::Success;
+      return linalg::positive_definite(A);
     }
   }
 
@@ -497,7 +493,7 @@ class AdaptiveImpedanceController {
     const Matrix<Scalar, N, M> MJt = M0_inv * J.transpose();
     Matrix<Scalar, M, M> A = J * MJt;
     A.diagonal().array() += Scalar(1e-12) * A.trace() + std::numeric_limits<Scalar>::min();
-    return tau - J.transpose() * A.ldlt().solve(MJt.transpose() * tau);
+    return tau - J.transpose() * linalg::solve_symmetric(A, MJt.transpose() * tau);
   }
 
   // |det J| / ||J||_F^2 for 2 x 2 (sigma1 sigma2 / (sigma1^2 + sigma2^2)); sigma_min / sigma_max
@@ -507,11 +503,10 @@ class AdaptiveImpedanceController {
       return Scalar(0);
     }
     if constexpr (N == 2 && M == 2) {
-      return std::abs(J.determinant()) / F;
+      return std::abs(J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0)) / F;
     } else {
-      const Eigen::SelfAdjointEigenSolver<Matrix<Scalar, M, M>> eig(J * J.transpose(),
-                                                                    Eigen::EigenvaluesOnly);
-      const auto& l = eig.eigenvalues();  // ascending
+      const Vector<Scalar, M> l =
+          linalg::symmetric_eigenvalues(Matrix<Scalar, M, M>(J * J.transpose()));  // ascending
       return l(M - 1) > 0 ? std::sqrt(std::max(l(0), Scalar(0)) / l(M - 1)) : Scalar(0);
     }
   }

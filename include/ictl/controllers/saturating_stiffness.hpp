@@ -24,10 +24,8 @@
 #include <sstream>
 #include <string>
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-
 #include "ictl/controllers/stiffness_design.hpp"
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/saturation/functions.hpp"
@@ -229,7 +227,7 @@ class SaturatingStiffnessController {
         F(j) += s_P_[j](gains_.K_P(j) * xbar(j));
         dF(j, j) += s_P_[j].derivative(gains_.K_P(j) * xbar(j)) * gains_.K_P(j);
       }
-      const TaskVector step = dF.partialPivLu().solve(F);
+      const TaskVector step = linalg::solve(dF, F);
       xbar -= step;
       if (step.norm() < Scalar(1e-14)) {
         break;
@@ -283,7 +281,7 @@ class SaturatingStiffnessController {
     // mu^2 = 1e-12 ||J||_F^2: keeps J J^T invertible through a singularity at no visible cost.
     Matrix<Scalar, M, M> A = J * J.transpose();
     A.diagonal().array() += Scalar(1e-12) * J.squaredNorm() + std::numeric_limits<Scalar>::min();
-    return tau0 - J.transpose() * A.ldlt().solve(J * tau0);
+    return tau0 - J.transpose() * linalg::solve_symmetric(A, J * tau0);
   }
 
   // |u_i| <= T_i: a no-op where the design's bound holds, the guarantee where it does not.

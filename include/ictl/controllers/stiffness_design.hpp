@@ -22,9 +22,7 @@
 #include <sstream>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 
@@ -157,8 +155,7 @@ Vector<Scalar, M> friction_residual_bound(const Matrix<Scalar, M, N>& J,
   using TaskVector = Vector<Scalar, M>;
   // Rank m: the smallest eigenvalue of J J^T (sigma_min^2) not negligible against the largest.
   const Vector<Scalar, M> ev =
-      Eigen::SelfAdjointEigenSolver<Matrix<Scalar, M, M>>(J * J.transpose(), Eigen::EigenvaluesOnly)
-          .eigenvalues();
+      linalg::symmetric_eigenvalues(Matrix<Scalar, M, M>(J * J.transpose()));
   if (!(ev(0) > Scalar(1e-24) * ev(M - 1))) {
     return TaskVector::Constant(std::numeric_limits<Scalar>::infinity());
   }
@@ -173,8 +170,8 @@ Vector<Scalar, M> friction_residual_bound(const Matrix<Scalar, M, N>& J,
     for (int j = 0; j < M; ++j) {
       As.row(j) = A.row(rows[j]);
     }
-    const Eigen::FullPivLU<Matrix<Scalar, M, M>> lu(As);
-    if (lu.isInvertible()) {
+    const linalg::PartialPivLu<Scalar, M> lu(As);
+    if (lu.invertible()) {
       for (int signs = 0; signs < (1 << M); ++signs) {
         TaskVector b;
         for (int j = 0; j < M; ++j) {

@@ -31,8 +31,7 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Cholesky>
-
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/models/concept.hpp"
 
@@ -390,9 +389,8 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
   }
   check("M symmetric positive definite", s.exact, [&](const Sample& x) {
     const JointMatrix M = model.inertia(model.workspace(x.q));
-    const Eigen::LLT<JointMatrix> llt(M);
     const double asym = detail::scaled_error(M, JointMatrix(M.transpose()));
-    return Result{llt.info() == Eigen::Success ? asym : INFINITY, state(x)};
+    return Result{linalg::positive_definite(M) ? asym : INFINITY, state(x)};
   });
   // dM/dq_k by central differences, shared by the two Christoffel checks.
   auto inertia_partials = [&](const JointVector& q) {

@@ -5,8 +5,7 @@
 #include <algorithm>
 #include <optional>
 
-#include <Eigen/Cholesky>
-
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
 
 namespace ictl {
@@ -31,7 +30,7 @@ std::optional<typename Model::JointVector> inverse_kinematics(
     }
     const auto J = model.jacobian(ws);
     const Matrix<Scalar, M, M> A = J * J.transpose() + mu2 * Matrix<Scalar, M, M>::Identity();
-    const typename Model::JointVector next = q + J.transpose() * A.ldlt().solve(e);
+    const typename Model::JointVector next = q + J.transpose() * linalg::solve_symmetric(A, e);
     if ((x - model.position(model.workspace(next))).norm() < e.norm()) {
       q = next;
       mu2 = std::max(mu2 / Scalar(10), Scalar(1e-12));

@@ -7,8 +7,7 @@
 #include <string>
 #include <type_traits>
 
-#include <Eigen/LU>
-
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/io/record.hpp"
@@ -184,7 +183,7 @@ class ClosedLoop {
     const JointVector h = plant_.coriolis(ws, m.qd) + plant_.gravity(ws) + J.transpose() * m.fe +
                           plant_.friction().viscous().cwiseProduct(m.qd) +
                           plant_.friction().smooth_torque(m.qd);
-    m.qdd = (plant_.inertia(ws) - D).partialPivLu().solve(u0 - h);
+    m.qdd = linalg::solve(Matrix<Scalar, N, N>(plant_.inertia(ws) - D), u0 - h);
     s.output = controller_.evaluate(m, s.reference, s.controller_state);
     s.tau = s.output.u;
     s.qdd = m.qdd;

@@ -13,9 +13,7 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
 
 namespace ictl {
@@ -40,7 +38,7 @@ typename Model::JointVector forward_dynamics(const Model& model,
                         friction.smooth_torque(qd);
 
   if (!friction.has_coulomb()) {
-    return M.ldlt().solve(b);
+    return linalg::solve_symmetric(M, b);
   }
 
   // f: Coulomb torque of the slipping joints; stuck(i): joint i held by static friction.
@@ -68,7 +66,7 @@ typename Model::JointVector forward_dynamics(const Model& model,
         r(i) = b(i) - f(i);
       }
     }
-    qdd = A.partialPivLu().solve(r);
+    qdd = linalg::solve(A, r);
 
     bool released = false;
     for (int i = 0; i < n; ++i) {

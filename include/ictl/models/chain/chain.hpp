@@ -48,10 +48,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>  // cross products
 
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/models/chain/description.hpp"
@@ -505,9 +505,7 @@ class ChainModel {
       J.template topRightCorner<3, 1>() = pi.template segment<3>(1);
       J.template bottomLeftCorner<1, 3>() = pi.template segment<3>(1).transpose();
       J(3, 3) = pi(0);
-      const Scalar smallest =
-          Eigen::SelfAdjointEigenSolver<Matrix<Scalar, 4, 4>>(J, Eigen::EigenvaluesOnly)
-              .eigenvalues()(0);
+      const Scalar smallest = linalg::symmetric_eigenvalues(J)(0);
       if (!(pi(0) > 0) || smallest < -Scalar(1e-12) * std::max(Scalar(1), J.norm())) {
         detail::fail(where, ": ", dyn_name, " entries ", 10 * k + 1, "-", 10 * k + 10, " (body '",
                      body_names_[k], "') are not physically consistent: mass ", pi(0),
@@ -524,8 +522,7 @@ class ChainModel {
         const Scalar hi = std::isfinite(upper_(k)) ? upper_(k) : Scalar(M_PI);
         q(k) = lo + (hi - lo) * u;
       }
-      const Eigen::LLT<JointMatrix> llt(inertia(workspace(q), theta_d));
-      if (llt.info() != Eigen::Success) {
+      if (!linalg::positive_definite(inertia(workspace(q), theta_d))) {
         detail::fail(where, ": ", dyn_name,
                      " gives an inertia matrix M(q) that is not positive "
                      "definite at q = (",

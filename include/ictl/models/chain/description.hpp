@@ -13,8 +13,9 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>  // the 3 x 3 determinant
 
+#include "ictl/core/linalg.hpp"
 #include "ictl/core/validate.hpp"
 
 namespace ictl {
@@ -81,9 +82,7 @@ inline void validate_body(const std::string& where, const ChainBody& b) {
   if ((b.inertia - b.inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * std::max(1.0, scale)) {
     fail(who, ": the inertia tensor is not symmetric");
   }
-  const Eigen::Vector3d l =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.inertia, Eigen::EigenvaluesOnly)
-          .eigenvalues();
+  const Eigen::Vector3d l = linalg::symmetric_eigenvalues(b.inertia);
   const double tol = 1e-12 * std::max(1.0, scale);
   if (l(0) < -tol) {
     fail(who, ": the inertia tensor has a negative principal moment ", l(0));

@@ -1,0 +1,247 @@
+// Small fixed-size dense linear algebra: the solves and eigenvalues the laws, the models and the
+// simulator need, for the sizes of a robot arm (n <= 7 joints, m <= 3 task coordinates).
+//
+// Why not Eigen's decompositions: they are written for every size (blocked updates, Householder
+// sequences, pivoting strategies), and every matrix size instantiates all of that again: with GCC
+// 12 each of LDLT, PartialPivLU and LLT costs 2-3 s of compile time per size,
+// SelfAdjointEigenSolver 6 s, in every translation unit (docs/performance.md, "Build time"). For n
+// <= 7 the textbook algorithms below, as plain loops, compute the same to rounding, cost no compile
+// time to speak of, and are at least as fast at run time. Every function is noexcept and
+// allocation-free; on a singular or non-finite input the result is non-finite (never an exception),
+// which the laws' output checks turn into their safe command.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace ictl::linalg {
+
+template <class Derived>
+using Plain =
+    Eigen::Matrix<typename Derived::Scalar, Derived::RowsAtCompileTime, Derived::ColsAtCompileTime>;
+
+/// x = A^-1 B for symmetric A whose leading minors are non-zero (in every use here A is positive
+/// definite: an inertia matrix, or J M^-1 J^T and J J^T with a regularisation): LDL^T without
+/// pivoting (Golub and Van Loan, Matrix Computations, Alg. 4.1.2), reading A's lower triangle.
+template <class DA, class DB>
+Plain<DB> solve_symmetric(const Eigen::MatrixBase<DA>& A_in,
+                          const Eigen::MatrixBase<DB>& B_in) noexcept {
+  using Scalar = typename DA::Scalar;
+  constexpr int n = DA::RowsAtCompileTime;
+  static_assert(n > 0 && n == DA::ColsAtCompileTime && n == DB::RowsAtCompileTime,
+                "a square fixed-size system");
+  Plain<DA> L = A_in;  // L below the diagonal, D on it
+  for (int j = 0; j < n; ++j) {
+    Scalar d = L(j, j);
+    for (int k = 0; k < j; ++k) {
+      d -= L(j, k) * L(j, k) * L(k, k);
+    }
+    L(j, j) = d;
+    for (int i = j + 1; i < n; ++i) {
+      Scalar s = L(i, j);
+      for (int k = 0; k < j; ++k) {
+        s -= L(i, k) * L(j, k) * L(k, k);
+      }
+      L(i, j) = s / d;
+    }
+  }
+  Plain<DB> X = B_in;
+  for (int c = 0; c < X.cols(); ++c) {
+    for (int i = 0; i < n; ++i) {  // L y = b
+      for (int k = 0; k < i; ++k) {
+        X(i, c) -= L(i, k) * X(k, c);
+      }
+    }
+    for (int i = 0; i < n; ++i) {  // D z = y
+      X(i, c) /= L(i, i);
+    }
+    for (int i = n - 1; i >= 0; --i) {  // L^T x = z
+      for (int k = i + 1; k < n; ++k) {
+        X(i, c) -= L(k, i) * X(k, c);
+      }
+    }
+  }
+  return X;
+}
+
+/// Whether symmetric A (its lower triangle is read) is positive definite: every pivot of its
+/// LDL^T positive (false for a non-finite A).
+template <class DA>
+bool positive_definite(const Eigen::MatrixBase<DA>& A_in) noexcept {
+  using Scalar = typename DA::Scalar;
+  constexpr int n = DA::RowsAtCompileTime;
+  static_assert(n > 0 && n == DA::ColsAtCompileTime, "a square fixed-size matrix");
+  Plain<DA> L = A_in;
+  for (int j = 0; j < n; ++j) {
+    Scalar d = L(j, j);
+    for (int k = 0; k < j; ++k) {
+      d -= L(j, k) * L(j, k) * L(k, k);
+    }
+    if (!(d > 0) || !std::isfinite(d)) {
+      return false;
+    }
+    L(j, j) = d;
+    for (int i = j + 1; i < n; ++i) {
+      Scalar s = L(i, j);
+      for (int k = 0; k < j; ++k) {
+        s -= L(i, k) * L(j, k) * L(k, k);
+      }
+      L(i, j) = s / d;
+    }
+  }
+  return true;
+}
+
+/// A^-1 for symmetric A as in solve_symmetric.
+template <class DA>
+Plain<DA> inverse_symmetric(const Eigen::MatrixBase<DA>& A) noexcept {
+  return solve_symmetric(A, Plain<DA>::Identity());
+}
+
+/// LU factorisation with partial (row) pivoting of a square fixed-size A: P A = L U (Golub and
+/// Van Loan, Alg. 3.4.1), for general systems (the plant's M - D, a square Jacobian, the frozen
+/// rows of stick-slip friction).
+template <typename Scalar, int n>
+class PartialPivLu {
+ public:
+  using MatrixType = Eigen::Matrix<Scalar, n, n>;
+
+  template <class DA>
+  explicit PartialPivLu(const Eigen::MatrixBase<DA>& A) noexcept : lu_(A) {
+    for (int j = 0; j < n; ++j) {
+      int p = j;
+      for (int i = j + 1; i < n; ++i) {
+        if (std::abs(lu_(i, j)) > std::abs(lu_(p, j))) {
+          p = i;
+        }
+      }
+      perm_[j] = p;
+      if (p != j) {
+        lu_.row(j).swap(lu_.row(p));
+      }
+      for (int i = j + 1; i < n; ++i) {
+        lu_(i, j) /= lu_(j, j);
+        for (int k = j + 1; k < n; ++k) {
+          lu_(i, k) -= lu_(i, j) * lu_(j, k);
+        }
+      }
+    }
+  }
+
+  /// The pivots |U_jj| against the largest: false when a pivot is at most n eps of it (the rank
+  /// test of Eigen's FullPivLU, here on the partially pivoted factors).
+  bool invertible() const noexcept {
+    const Scalar biggest = lu_.cwiseAbs().maxCoeff();
+    const Scalar threshold = Scalar(n) * std::numeric_limits<Scalar>::epsilon() * biggest;
+    for (int j = 0; j < n; ++j) {
+      if (!(std::abs(lu_(j, j)) > threshold)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  template <class DB>
+  Plain<DB> solve(const Eigen::MatrixBase<DB>& B) const noexcept {
+    static_assert(DB::RowsAtCompileTime == n, "a right-hand side of n rows");
+    Plain<DB> X = B;
+    for (int j = 0; j < n; ++j) {
+      if (perm_[j] != j) {
+        X.row(j).swap(X.row(perm_[j]));
+      }
+    }
+    for (int c = 0; c < X.cols(); ++c) {
+      for (int i = 0; i < n; ++i) {
+        for (int k = 0; k < i; ++k) {
+          X(i, c) -= lu_(i, k) * X(k, c);
+        }
+      }
+      for (int i = n - 1; i >= 0; --i) {
+        for (int k = i + 1; k < n; ++k) {
+          X(i, c) -= lu_(i, k) * X(k, c);
+        }
+        X(i, c) /= lu_(i, i);
+      }
+    }
+    return X;
+  }
+
+ private:
+  MatrixType lu_;
+  std::array<int, n> perm_{};
+};
+
+/// x = A^-1 b for a general square A (partial pivoting).
+template <class DA, class DB>
+Plain<DB> solve(const Eigen::MatrixBase<DA>& A, const Eigen::MatrixBase<DB>& B) noexcept {
+  return PartialPivLu<typename DA::Scalar, DA::RowsAtCompileTime>(A).solve(B);
+}
+
+/// The eigenvalues of a symmetric A (its lower triangle is read), ascending: the cyclic Jacobi
+/// method (Golub and Van Loan, Alg. 8.5.3), accurate to a few ulps of ||A||; a non-finite A gives
+/// non-finite eigenvalues.
+template <class DA>
+Eigen::Matrix<typename DA::Scalar, DA::RowsAtCompileTime, 1> symmetric_eigenvalues(
+    const Eigen::MatrixBase<DA>& A_in) noexcept {
+  using Scalar = typename DA::Scalar;
+  constexpr int n = DA::RowsAtCompileTime;
+  static_assert(n > 0 && n == DA::ColsAtCompileTime, "a square fixed-size matrix");
+  Plain<DA> A = A_in;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      A(i, j) = A(j, i);
+    }
+  }
+  Eigen::Matrix<Scalar, n, 1> l;
+  if (!A.allFinite()) {
+    l.setConstant(std::numeric_limits<Scalar>::quiet_NaN());
+    return l;
+  }
+  const Scalar tiny =
+      std::numeric_limits<Scalar>::epsilon() * std::numeric_limits<Scalar>::epsilon();
+  for (int sweep = 0; sweep < 64; ++sweep) {
+    Scalar off = 0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        off += A(i, j) * A(i, j);
+      }
+    }
+    if (!(off > tiny * A.squaredNorm())) {
+      break;
+    }
+    for (int p = 0; p < n; ++p) {
+      for (int q = p + 1; q < n; ++q) {
+        if (A(p, q) == Scalar(0)) {
+          continue;
+        }
+        // The rotation that zeroes A(p, q): t = tan of its angle, the smaller root.
+        const Scalar theta = (A(q, q) - A(p, p)) / (Scalar(2) * A(p, q));
+        const Scalar t = std::abs(theta) > Scalar(1e150)  // theta^2 would overflow
+                             ? Scalar(0.5) / theta
+                             : (theta >= 0 ? Scalar(1) : Scalar(-1)) /
+                                   (std::abs(theta) + std::sqrt(theta * theta + Scalar(1)));
+        const Scalar c = Scalar(1) / std::sqrt(t * t + Scalar(1));
+        const Scalar s = t * c;
+        for (int k = 0; k < n; ++k) {  // columns p, q
+          const Scalar akp = A(k, p), akq = A(k, q);
+          A(k, p) = c * akp - s * akq;
+          A(k, q) = s * akp + c * akq;
+        }
+        for (int k = 0; k < n; ++k) {  // rows p, q
+          const Scalar apk = A(p, k), aqk = A(q, k);
+          A(p, k) = c * apk - s * aqk;
+          A(q, k) = s * apk + c * aqk;
+        }
+        A(p, q) = A(q, p) = Scalar(0);
+      }
+    }
+  }
+  l = A.diagonal();
+  std::sort(l.data(), l.data() + n);
+  return l;
+}
+
+}  // namespace ictl::linalg
