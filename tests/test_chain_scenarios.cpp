@@ -31,25 +31,33 @@ std::vector<Eigen::VectorXd> stiffness_trace(ictl::scenarios::StiffnessScenario 
   return out;
 }
 
-TEST(ChainScenarios, EveryStiffnessScenarioAgreesWithTheClosedForm) {
+// One test per scenario, so that ctest runs them side by side (each is a 5-13 s run, twice).
+class EveryStiffnessScenario
+    : public ::testing::TestWithParam<ictl::scenarios::StiffnessScenario (*)()> {};
+
+TEST_P(EveryStiffnessScenario, AgreesWithTheClosedForm) {
   // Measured: at most 2.3e-12 (rad, m or N m) over the 5-13 s runs, through contact and the
   // SCARA's stick-slip; the bound leaves room for round-off to grow through the switchings.
-  for (const auto& s :
-       {ictl::scenarios::stiffness_t1_rotradi(), ictl::scenarios::stiffness_t1_scara(),
-        ictl::scenarios::stiffness_t2_rotradi(), ictl::scenarios::stiffness_t2_scara(),
-        ictl::scenarios::stiffness_t3a_rotradi(), ictl::scenarios::stiffness_t3b_rotradi()}) {
-    const auto a = stiffness_trace(s, false);
-    const auto b = stiffness_trace(s, true);
-    ASSERT_EQ(a.size(), b.size()) << s.name;
-    double d = 0;
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      d = std::max(d, (a[k] - b[k]).cwiseAbs().maxCoeff());
-    }
-    std::printf("%-22s chain against closed form: max |difference| of q, u = %.3g\n",
-                s.name.c_str(), d);
-    EXPECT_LT(d, 1e-9) << s.name;
+  const ictl::scenarios::StiffnessScenario s = GetParam()();
+  const auto a = stiffness_trace(s, false);
+  const auto b = stiffness_trace(s, true);
+  ASSERT_EQ(a.size(), b.size()) << s.name;
+  double d = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    d = std::max(d, (a[k] - b[k]).cwiseAbs().maxCoeff());
   }
+  std::printf("%-22s chain against closed form: max |difference| of q, u = %.3g\n", s.name.c_str(),
+              d);
+  EXPECT_LT(d, 1e-9) << s.name;
 }
+
+INSTANTIATE_TEST_SUITE_P(ChainScenarios, EveryStiffnessScenario,
+                         ::testing::Values(&ictl::scenarios::stiffness_t1_rotradi,
+                                           &ictl::scenarios::stiffness_t1_scara,
+                                           &ictl::scenarios::stiffness_t2_rotradi,
+                                           &ictl::scenarios::stiffness_t2_scara,
+                                           &ictl::scenarios::stiffness_t3a_rotradi,
+                                           &ictl::scenarios::stiffness_t3b_rotradi));
 
 // [AI] Test 1 (viscous friction only) on a plant and a law of the same model type.
 template <class Model>

@@ -135,18 +135,23 @@ Trace run(bool posture, double duration) {
 // on; the flipped (17) raises V by 1.5e-6 (2.7e-7 of V(0)) in one step, 50 times the tolerance.
 constexpr double kIncreaseTolerance = 1e-9;
 
-TEST(RedundantImpedance, VDoesNotIncreaseWithOrWithoutThePostureTerm) {
-  for (const bool posture : {false, true}) {
-    const Trace tr = run<false>(posture, 0.3);
-    std::printf(
-        "posture %s: V(0) = %.5g, largest step increase %.3g, final task error %.3g mm, "
-        "|q - q_ready| %.3g -> %.3g rad\n",
-        posture ? "on " : "off", tr.V0, tr.max_increase, 1e3 * tr.task_error_end, tr.posture_start,
-        tr.posture_end);
-    EXPECT_LE(tr.max_increase, kIncreaseTolerance * tr.V0) << posture;
-    EXPECT_LT(tr.task_error_end, 2e-3) << posture;  // measured 0.6-0.7 mm after 0.3 s
-  }
+void expect_v_does_not_increase(bool posture) {
+  const Trace tr = run<false>(posture, 0.3);
+  std::printf(
+      "posture %s: V(0) = %.5g, largest step increase %.3g, final task error %.3g mm, "
+      "|q - q_ready| %.3g -> %.3g rad\n",
+      posture ? "on " : "off", tr.V0, tr.max_increase, 1e3 * tr.task_error_end, tr.posture_start,
+      tr.posture_end);
+  EXPECT_LE(tr.max_increase, kIncreaseTolerance * tr.V0);
+  EXPECT_LT(tr.task_error_end, 2e-3);  // measured 0.6-0.7 mm after 0.3 s
 }
+
+// Two tests, so that ctest runs them side by side.
+TEST(RedundantImpedance, VDoesNotIncreaseWithoutThePostureTerm) {
+  expect_v_does_not_increase(false);
+}
+
+TEST(RedundantImpedance, VDoesNotIncreaseWithThePostureTerm) { expect_v_does_not_increase(true); }
 
 TEST(RedundantImpedance, FlippedSignInAdaptationLaw17IsCaught) {
   const Trace tr = run<true>(true, 0.3);

@@ -272,11 +272,11 @@ class AdaptiveImpedanceController {
     const bool measured = acceleration_ == AccelerationSource::measured;
     const bool state_finite = detail::all_finite(s);
     const bool q_valid = detail::within(m.q, b.q);
-    const bool readings_valid =
-        detail::within(m.qd, b.qd) & detail::within(m.x, b.x) & detail::within(m.fe, b.fe) &
-        (!measured | detail::within(m.qdd, b.qdd)) & detail::within(ref.x, b.x) &
-        detail::within(ref.xd, b.qd) & detail::within(ref.xdd, b.qdd);
-    if (!(state_finite & q_valid & readings_valid)) {
+    const bool readings_valid = detail::all_of(
+        detail::within(m.qd, b.qd), detail::within(m.x, b.x), detail::within(m.fe, b.fe),
+        !measured || detail::within(m.qdd, b.qdd), detail::within(ref.x, b.x),
+        detail::within(ref.xd, b.qd), detail::within(ref.xdd, b.qdd));
+    if (!detail::all_of(state_finite, q_valid, readings_valid)) {
       return safe_command(m, s, state_finite, q_valid);
     }
     Output out;
@@ -316,16 +316,17 @@ class AdaptiveImpedanceController {
         project(DynParams(s.theta_d_hat()),
                 DynParams(gains_.Gamma_d.cwiseProduct(Phi_d.transpose() * weighted)),
                 options_.theta_d_min, options_.theta_d_max);
-    const KinParams thk_dot =
-        project(KinParams(s.theta_k_hat()),
-                KinParams(gains_.Gamma_k.cwiseProduct(
-                    Phi_e.transpose() * weighted -
-                    Wk.transpose() * gains_.Lambda_k.cwiseProduct(Wk * thk + s.w0() - z))),
-                options_.theta_k_min, options_.theta_k_max);
+    const KinParams thk_dot = project(
+        KinParams(s.theta_k_hat()),
+        KinParams(gains_.Gamma_k.cwiseProduct(
+            Phi_e.transpose() * weighted -
+            Wk.transpose() * gains_.Lambda_k.cwiseProduct(detail::product(Wk, thk) + s.w0() - z))),
+        options_.theta_k_min, options_.theta_k_max);
 
     // d/dt(J^) qd, total derivative (see the header comment).
     const Matrix<Scalar, M, R> Yk = model_.kinematic_regressor(ws, m.qd);
-    const TaskVector Jhdot_qd = model_.jacobian_dot_qdot(ws, m.qd, thk) + Yk * thk_dot;
+    const TaskVector Jhdot_qd =
+        model_.jacobian_dot_qdot(ws, m.qd, thk) + detail::product(Yk, thk_dot);
 
     // (16) with delta_M of (25); J^-1 damped near a singularity.
     const JointMatrix Mh = model_.inertia(ws, thd);
@@ -352,7 +353,7 @@ class AdaptiveImpedanceController {
     if (measured) {
       d.v_a().setZero();
     }
-    if (!(detail::all_finite(out.u) & detail::all_finite(d))) {
+    if (!detail::all_of(detail::all_finite(out.u), detail::all_finite(d))) {
       return hold(ControlStatus::non_finite, ws, thd);
     }
     out.u = out.u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
@@ -478,7 +479,7 @@ class AdaptiveImpedanceController {
   // Symmetric A positive definite: leading minors for 2 x 2, a Cholesky factorisation otherwise.
   static bool positive_definite(const JointMatrix& A) {
     if constexpr (N == 2) {
-      return (A(0, 0) > 0) & (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0) > 0);
+      return detail::all_of(A(0, 0) > 0, A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0) > 0);
     } else {
       return linalg::positive_definite(A);
     }

@@ -168,9 +168,9 @@ class SaturatingStiffnessController {
                   const State& /*s*/) const noexcept {
     const MeasurementBounds<Scalar>& b = gains_.bounds;
     const bool q_valid = detail::within(m.q, b.q);
-    const bool readings_valid =
-        detail::within(m.qd, b.qd) & detail::within(m.x, b.x) & detail::within(ref.x, b.x);
-    if (!(q_valid & readings_valid)) {
+    const bool readings_valid = detail::all_of(detail::within(m.qd, b.qd), detail::within(m.x, b.x),
+                                               detail::within(ref.x, b.x));
+    if (!detail::all_of(q_valid, readings_valid)) {
       return safe_command(m, q_valid);
     }
     Output out;

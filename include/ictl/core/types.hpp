@@ -86,6 +86,24 @@ bool all_finite(const Eigen::MatrixBase<Derived>& v) {
   return (v.array() - v.array()).sum() == 0;
 }
 
+/// A x for a fixed-size A that may have no columns (a model with no uncertain translation):
+/// zero then, as Eigen's product over an empty inner dimension offsets a null pointer.
+template <class DA, class DX>
+Vector<typename DA::Scalar, DA::RowsAtCompileTime> product(const Eigen::MatrixBase<DA>& A,
+                                                           const Eigen::MatrixBase<DX>& x) {
+  if constexpr (DA::ColsAtCompileTime == 0) {
+    return Vector<typename DA::Scalar, DA::RowsAtCompileTime>::Zero();
+  } else {
+    return A * x;
+  }
+}
+
+/// Every one of the checks, each evaluated (they are arguments): no short circuit, so no branch.
+template <class... Checks>
+constexpr bool all_of(Checks... checks) {
+  return (true & ... & checks);
+}
+
 }  // namespace detail
 
 }  // namespace ictl

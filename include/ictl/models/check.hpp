@@ -299,12 +299,13 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
       const auto t = model.workspace(x.q);
       const auto Y = model.kinematic_regressor(t, x.qd);
       const TaskVector v0 = detail::known_velocity(model, t, x.qd);
-      double e = detail::scaled_error(TaskVector(Y * model.kinematic_parameters() + v0),
-                                      model.jacobian(t) * x.qd);
+      double e =
+          detail::scaled_error(TaskVector(detail::product(Y, model.kinematic_parameters()) + v0),
+                               model.jacobian(t) * x.qd);
       if constexpr (detail::has_kin_parameterised<Model>::value) {
         const auto th = perturbed(model.kinematic_parameters());
-        e = std::max(e,
-                     detail::scaled_error(TaskVector(Y * th + v0), model.jacobian(t, th) * x.qd));
+        e = std::max(e, detail::scaled_error(TaskVector(detail::product(Y, th) + v0),
+                                             model.jacobian(t, th) * x.qd));
       }
       return Result{e, state(x)};
     });
@@ -333,11 +334,12 @@ ModelReport check_model(const Model& model, const ModelCheckSettings<Model::kDof
       const auto t = model.workspace(x.q);
       const auto Y = model.contact_regressor(t, x.fe);
       const JointVector e0 = detail::known_contact_torque(model, t, x.fe);
-      double e = detail::scaled_error(JointVector(Y * model.kinematic_parameters() + e0),
-                                      model.jacobian(t).transpose() * x.fe);
+      double e =
+          detail::scaled_error(JointVector(detail::product(Y, model.kinematic_parameters()) + e0),
+                               model.jacobian(t).transpose() * x.fe);
       if constexpr (detail::has_kin_parameterised<Model>::value) {
         const auto th = perturbed(model.kinematic_parameters());
-        e = std::max(e, detail::scaled_error(JointVector(Y * th + e0),
+        e = std::max(e, detail::scaled_error(JointVector(detail::product(Y, th) + e0),
                                              model.jacobian(t, th).transpose() * x.fe));
       }
       return Result{e, state(x, false, true)};

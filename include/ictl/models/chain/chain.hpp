@@ -312,11 +312,11 @@ class ChainModel {
   }
   /// The part of J qd no uncertain translation enters: J(q, theta_k) qd - Y_k theta_k.
   TaskVector known_velocity(const Workspace& w, const JointVector& qd) const noexcept {
-    return jacobian(w) * qd - kinematic_regressor(w, qd) * theta_k_;
+    return jacobian(w) * qd - detail::product(kinematic_regressor(w, qd), theta_k_);
   }
   /// The part of J^T f_e no uncertain translation enters: J^T(q, theta_k) f_e - Y_e theta_k.
   JointVector known_contact_torque(const Workspace& w, const TaskVector& fe) const noexcept {
-    return jacobian(w).transpose() * fe - contact_regressor(w, fe) * theta_k_;
+    return jacobian(w).transpose() * fe - detail::product(contact_regressor(w, fe), theta_k_);
   }
   /// Y_e with Y_e theta_k + known_contact_torque = J^T(q, theta_k) f_e.
   ContactRegressor contact_regressor(const Workspace& w, const TaskVector& fe) const noexcept {
