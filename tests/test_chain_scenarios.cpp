@@ -32,13 +32,29 @@ std::vector<Eigen::VectorXd> stiffness_trace(ictl::scenarios::StiffnessScenario 
 }
 
 // One test per scenario, so that ctest runs them side by side (each is a 5-13 s run, twice).
-class EveryStiffnessScenario
-    : public ::testing::TestWithParam<ictl::scenarios::StiffnessScenario (*)()> {};
+ictl::scenarios::StiffnessScenario stiffness_scenario(int i) {
+  switch (i) {
+    case 0:
+      return ictl::scenarios::stiffness_t1_rotradi();
+    case 1:
+      return ictl::scenarios::stiffness_t1_scara();
+    case 2:
+      return ictl::scenarios::stiffness_t2_rotradi();
+    case 3:
+      return ictl::scenarios::stiffness_t2_scara();
+    case 4:
+      return ictl::scenarios::stiffness_t3a_rotradi();
+    default:
+      return ictl::scenarios::stiffness_t3b_rotradi();
+  }
+}
+
+class EveryStiffnessScenario : public ::testing::TestWithParam<int> {};
 
 TEST_P(EveryStiffnessScenario, AgreesWithTheClosedForm) {
   // Measured: at most 2.3e-12 (rad, m or N m) over the 5-13 s runs, through contact and the
   // SCARA's stick-slip; the bound leaves room for round-off to grow through the switchings.
-  const ictl::scenarios::StiffnessScenario s = GetParam()();
+  const ictl::scenarios::StiffnessScenario s = stiffness_scenario(GetParam());
   const auto a = stiffness_trace(s, false);
   const auto b = stiffness_trace(s, true);
   ASSERT_EQ(a.size(), b.size()) << s.name;
@@ -51,13 +67,10 @@ TEST_P(EveryStiffnessScenario, AgreesWithTheClosedForm) {
   EXPECT_LT(d, 1e-9) << s.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(ChainScenarios, EveryStiffnessScenario,
-                         ::testing::Values(&ictl::scenarios::stiffness_t1_rotradi,
-                                           &ictl::scenarios::stiffness_t1_scara,
-                                           &ictl::scenarios::stiffness_t2_rotradi,
-                                           &ictl::scenarios::stiffness_t2_scara,
-                                           &ictl::scenarios::stiffness_t3a_rotradi,
-                                           &ictl::scenarios::stiffness_t3b_rotradi));
+INSTANTIATE_TEST_SUITE_P(ChainScenarios, EveryStiffnessScenario, ::testing::Range(0, 6),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return stiffness_scenario(info.param).name;
+                         });
 
 // [AI] Test 1 (viscous friction only) on a plant and a law of the same model type.
 template <class Model>

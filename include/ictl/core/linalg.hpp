@@ -6,9 +6,9 @@
 // 12 each of LDLT, PartialPivLU and LLT costs 2-3 s of compile time per size,
 // SelfAdjointEigenSolver 6 s, in every translation unit (docs/performance.md, "Build time"). For n
 // <= 7 the textbook algorithms below, as plain loops, compute the same to rounding, cost no compile
-// time to speak of, and are at least as fast at run time. Every function is noexcept and
-// allocation-free; on a singular or non-finite input the result is non-finite (never an exception),
-// which the laws' output checks turn into their safe command.
+// time to speak of, and cost within a few percent of Eigen's at run time. Every function is
+// noexcept and allocation-free; a zero pivot or a NaN gives a non-finite result (never an
+// exception), which the laws' output checks turn into their safe command.
 #pragma once
 
 #include <Eigen/Core>
