@@ -23,17 +23,16 @@ template <class Derived>
 using Plain =
     Eigen::Matrix<typename Derived::Scalar, Derived::RowsAtCompileTime, Derived::ColsAtCompileTime>;
 
-/// x = A^-1 B for symmetric A whose leading minors are non-zero (in every use here A is positive
-/// definite: an inertia matrix, or J M^-1 J^T and J J^T with a regularisation): LDL^T without
-/// pivoting (Golub and Van Loan, Matrix Computations, Alg. 4.1.2), reading A's lower triangle.
-template <class DA, class DB>
-Plain<DB> solve_symmetric(const Eigen::MatrixBase<DA>& A_in,
-                          const Eigen::MatrixBase<DB>& B_in) noexcept {
+/// LDL^T of symmetric A without pivoting (Golub and Van Loan, Matrix Computations, Alg. 4.1.2),
+/// reading A's lower triangle: L below the diagonal (unit diagonal implied), D on it. Needs
+/// non-zero leading minors; in every use here A is positive definite (an inertia matrix, or
+/// J M^-1 J^T and J J^T with a regularisation).
+template <class DA>
+Plain<DA> ldlt(const Eigen::MatrixBase<DA>& A) noexcept {
   using Scalar = typename DA::Scalar;
   constexpr int n = DA::RowsAtCompileTime;
-  static_assert(n > 0 && n == DA::ColsAtCompileTime && n == DB::RowsAtCompileTime,
-                "a square fixed-size system");
-  Plain<DA> L = A_in;  // L below the diagonal, D on it
+  static_assert(n > 0 && n == DA::ColsAtCompileTime, "a square fixed-size matrix");
+  Plain<DA> L = A;
   for (int j = 0; j < n; ++j) {
     Scalar d = L(j, j);
     for (int k = 0; k < j; ++k) {
@@ -48,6 +47,16 @@ Plain<DB> solve_symmetric(const Eigen::MatrixBase<DA>& A_in,
       L(i, j) = s / d;
     }
   }
+  return L;
+}
+
+/// x = A^-1 B for symmetric A as in ldlt.
+template <class DA, class DB>
+Plain<DB> solve_symmetric(const Eigen::MatrixBase<DA>& A,
+                          const Eigen::MatrixBase<DB>& B_in) noexcept {
+  constexpr int n = DA::RowsAtCompileTime;
+  static_assert(n == DB::RowsAtCompileTime, "a right-hand side of n rows");
+  const Plain<DA> L = ldlt(A);
   Plain<DB> X = B_in;
   for (int c = 0; c < X.cols(); ++c) {
     for (int i = 0; i < n; ++i) {  // L y = b
@@ -68,31 +77,16 @@ Plain<DB> solve_symmetric(const Eigen::MatrixBase<DA>& A_in,
 }
 
 /// Whether symmetric A (its lower triangle is read) is positive definite: every pivot of its
-/// LDL^T positive (false for a non-finite A).
+/// LDL^T positive and finite (false for a non-finite A; a non-positive pivot makes the later
+/// ones meaningless, and they are not needed).
 template <class DA>
-bool positive_definite(const Eigen::MatrixBase<DA>& A_in) noexcept {
-  using Scalar = typename DA::Scalar;
-  constexpr int n = DA::RowsAtCompileTime;
-  static_assert(n > 0 && n == DA::ColsAtCompileTime, "a square fixed-size matrix");
-  Plain<DA> L = A_in;
-  for (int j = 0; j < n; ++j) {
-    Scalar d = L(j, j);
-    for (int k = 0; k < j; ++k) {
-      d -= L(j, k) * L(j, k) * L(k, k);
-    }
-    if (!(d > 0) || !std::isfinite(d)) {
-      return false;
-    }
-    L(j, j) = d;
-    for (int i = j + 1; i < n; ++i) {
-      Scalar s = L(i, j);
-      for (int k = 0; k < j; ++k) {
-        s -= L(i, k) * L(j, k) * L(k, k);
-      }
-      L(i, j) = s / d;
-    }
+bool positive_definite(const Eigen::MatrixBase<DA>& A) noexcept {
+  const Plain<DA> L = ldlt(A);
+  bool ok = true;
+  for (int j = 0; j < DA::RowsAtCompileTime; ++j) {
+    ok = ok && L(j, j) > 0 && std::isfinite(L(j, j));
   }
-  return true;
+  return ok;
 }
 
 /// A^-1 for symmetric A as in solve_symmetric.
