@@ -2,7 +2,11 @@
 # Builds with warnings as errors what the tests run (the library's programs, the tests and the
 # Python module) and runs the whole test suite with ctest (the Python tests with pytest among
 # them). Installs what is missing first; ends with how long it took. The benchmarks are built by
-# scripts/bench.sh, and in CI by scripts/lint.sh --ci.
+# scripts/bench.sh, and in CI by scripts/lint.sh --ci. Optimised at -O1, not Release's -O3: GCC
+# keeps the floating-point semantics at every level (the paper runs' CSVs are identical byte for
+# byte), the build takes a third less time and the suite runs as fast (docs/performance.md, "Build
+# time"); speed is measured by scripts/bench.sh and the paper runs made by scripts/reproduce.sh,
+# both at -O3.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh" cmake make g++ ccache libeigen3-dev googletest libgtest-dev \
@@ -11,7 +15,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
   python3-dask python3-distributed
 source "$root/scripts/build_env.sh"
 build="$root/build/test"
-cmake -S "$root" -B "$build" "${ictl_cmake_args[@]}" -DCMAKE_BUILD_TYPE=Release -DICTL_WERROR=ON \
+cmake -S "$root" -B "$build" "${ictl_cmake_args[@]}" -DCMAKE_BUILD_TYPE=Release \
+  "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DICTL_WERROR=ON \
   -DICTL_BUILD_PYTHON=ON -DICTL_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2

@@ -5,7 +5,7 @@
 // the chain cannot represent is rejected naming the link or joint.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 #include <random>
 #include <string>
@@ -121,7 +121,7 @@ TEST(ChainUrdf, ThePandaReproducesThePublishedValues) {
   for (int k = 0; k < 7; ++k) {
     EXPECT_NEAR(M(k, k), diag(k), 0.51e-4 * std::max(1.0, diag(k) / 0.01)) << "M" << k + 1;
   }
-  const double smallest = Eigen::SelfAdjointEigenSolver<Panda::JointMatrix>(M).eigenvalues()(0);
+  const double smallest = ictl::linalg::symmetric_eigenvalues(M)(0);  // (tests/test_linalg.cpp)
   EXPECT_NEAR(smallest, 0.0047, 0.5e-4);
   // MuJoCo's default gravity: 18.5736 on joint 4 at the ready pose.
   EXPECT_NEAR(panda(9.81).gravity(wr)(3), 18.5736, 1e-4);

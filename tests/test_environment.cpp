@@ -5,6 +5,7 @@
 
 #include "ictl/environment/ring.hpp"
 #include "ictl/trajectories/planar.hpp"
+#include "ictl/trajectories/waypoints.hpp"
 
 namespace {
 
@@ -45,6 +46,22 @@ TEST(Paths, LissajousIs39AndCircleIs41) {
   expect_derivatives_consistent(c);
   const ictl::CirclePath<double> shifted(Vec2(0.5, -0.4), 0.25, M_PI / 4, M_PI / 2);
   EXPECT_LT((shifted.at(0).x - Vec2(0.5, -0.65)).norm(), 1e-15);
+}
+
+TEST(Paths, AHeldPathIsTheSetPointAtEveryTime) {
+  using Vec3 = Eigen::Vector3d;
+  const Vec3 x(0.4, -0.1, 0.3);
+  const auto held = ictl::PiecewiseLinearPath<double, 3>::hold(x);
+  const ictl::SetPoint<double, 3> set(x);
+  for (double t : {-1.0, 0.0, 0.5, 1e3}) {
+    const auto a = held.at(t), b = set.at(t);
+    EXPECT_EQ(a.x, b.x) << t;  // exactly: the scenarios' set points run through it
+    EXPECT_EQ(a.xd, b.xd) << t;
+    EXPECT_EQ(a.xdd, b.xdd) << t;
+  }
+  EXPECT_EQ(held.duration(), 0.0);
+  using Path = ictl::PiecewiseLinearPath<double, 3>;
+  EXPECT_THROW(Path::hold(Vec3(0, NAN, 0)), std::invalid_argument);
 }
 
 }  // namespace

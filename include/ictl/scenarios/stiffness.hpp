@@ -242,10 +242,12 @@ void with_loop(const StiffnessScenario& s, F&& f) {
       go(Scara<double>(theta), trajectory);
     }
   };
+  // A set point is the path that holds it (x_d exact, x_d-dot zero): one trajectory type, so
+  // every caller instantiates three loops, not six.
   if (s.tracking()) {
     with_robot(PiecewiseLinearPath<double, 3>(s.start, s.waypoints, s.durations));
   } else {
-    with_robot(SetPoint<double, 3>(s.desired));
+    with_robot(PiecewiseLinearPath<double, 3>::hold(s.desired));
   }
 }
 

@@ -56,6 +56,10 @@ class PiecewiseLinearPath {
     }
   }
 
+  /// The path that holds x from the start: a set point (x_d-dot = 0) of this path's type, so a
+  /// caller choosing between a set point and a path at run time builds one loop type, not two.
+  static PiecewiseLinearPath hold(const TaskVector& x) { return PiecewiseLinearPath(x); }
+
   TaskReference<Scalar, M> at(Scalar t) const {
     TaskReference<Scalar, M> r;
     TaskVector from = start_;
@@ -71,7 +75,7 @@ class PiecewiseLinearPath {
       from = points_[k];
       t0 += T;
     }
-    r.x = points_[count_ - 1];
+    r.x = count_ > 0 ? points_[count_ - 1] : start_;
     return r;
   }
 
@@ -84,6 +88,10 @@ class PiecewiseLinearPath {
   }
 
  private:
+  explicit PiecewiseLinearPath(const TaskVector& x) : start_(x), count_(0) {
+    detail::require_all_finite("ictl::PiecewiseLinearPath", "x_d", x);
+  }
+
   TaskVector start_;
   int count_;
   std::array<TaskVector, MaxWaypoints> points_{};
