@@ -451,7 +451,8 @@ void BM_Rotradi_Chain_AdaptiveImpedance_Evaluate(benchmark::State& s) {
   g.lambda = 10;
   g.lambda_a = 1.0 / 60;
   const Law law(c, ictl::PdPotential<double, 3>(Vec3::Constant(3000)), g,
-                ChainK::DynParams(0.8 * c.dynamic_parameters()), ChainK::KinParams(0.35));
+                ChainK::DynParams(0.8 * c.dynamic_parameters()), ChainK::KinParams(0.35),
+                Law::Options::unclipped());
   std::array<Law::MeasurementType, kStates> m;
   std::array<Law::State, kStates> st;
   Law::Reference r;

@@ -245,7 +245,7 @@ const ictl::scenarios::ImpedanceScenario& ring() {
 }
 const Impedance& impedance() {
   static const Impedance law(Arm(), ictl::PdPotential<double, 2>(ring().K_P), ring().gains,
-                             ring().theta_d0, ring().theta_k0);
+                             ring().theta_d0, ring().theta_k0, Impedance::Options::unclipped());
   return law;
 }
 
@@ -476,7 +476,8 @@ BENCHMARK_CAPTURE(BM_Rk4Step, stiffness_t2_rotradi, ictl::scenarios::stiffness_t
 // the law evaluated once per step (held over it) and its state advanced by ictl::step.
 void BM_MujocoStep_AdaptiveImpedance(benchmark::State& state) {
   const auto s = ictl::scenarios::impedance_t1_lissajous();
-  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0);
+  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                      Impedance::Options::unclipped());
   const ictl::LissajousPath<double> path(s.x_o, s.rho, s.omega_a, s.omega_b);
   ictl_bench::mujoco::Arm mj(s.step);
   const Vec2 q0 = ictl::scenarios::initial_joints(s);

@@ -158,7 +158,9 @@ int main() try {
   g.lambda = 10;
   g.lambda_a = 1.0 / 60;
   user::MyArm::DynParams theta_d0 = arm.theta_d() * 0.7;  // 30 % low
-  const Law law(arm, ictl::PdPotential<double, 2>({15000, 15000}), g, theta_d0, {0.4, 0.25});
+  Law::Options o;
+  o.torque_limit << 150, 15;  // the actuators of [AI] Section 5
+  const Law law(arm, ictl::PdPotential<double, 2>({15000, 15000}), g, theta_d0, {0.4, 0.25}, o);
 
   // --- Step 4: track a Lissajous curve in free space in the library's simulator. ----------------
   const ictl::LissajousPath<double> path({0.3, 0.25}, 0.1, 3.0, 2.0);

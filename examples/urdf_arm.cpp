@@ -113,8 +113,10 @@ int main(int argc, char** argv) try {
   ig.lambda = 10;
   ig.lambda_a = 1.0 / 60;
   const ArmK::DynParams theta_d0 = 0.8 * armk.dynamic_parameters();  // 20 % low
+  Impedance::Options io;
+  io.torque_limit = sg.T;
   const Impedance impedance(armk, ictl::PdPotential<double, 3>(Eigen::Vector3d::Constant(3000)), ig,
-                            theta_d0, ArmK::KinParams(0.35));
+                            theta_d0, ArmK::KinParams(0.35), io);
   const Circle circle{x0 + Eigen::Vector3d(-0.05, 0, 0)};
   using Track = ictl::ClosedLoop<ArmK, Impedance, ictl::FreeSpace<double, 3>, Circle>;
   const Track track(armk, impedance, {}, circle);

@@ -47,9 +47,10 @@ int main() try {
   g.M_d << 2, 2;  g.B_d << 50, 50;  g.K_d << 150, 150;  g.K_D << 2000, 2000;
   g.Gamma_d << 200, 0.0007, 0.08, 20, 0.15;  g.Gamma_k << 1.2, 1.2;  g.Lambda_k << 50, 50;
   g.lambda = 10;  g.lambda_a = 1.0 / 60;
+  Law::Options o;  o.torque_limit << 150, 15;  // the actuators' limits: |u_i| <= T_i always
   // clang-format on
   const Law law(Arm(), ictl::PdPotential<double, 2>({15000, 15000}), g,
-                (Arm::DynParams() << 2.0, 0.15, 0.15, 30.0, 1.0).finished(), {0.5, 0.6});
+                (Arm::DynParams() << 2.0, 0.15, 0.15, 30.0, 1.0).finished(), {0.5, 0.6}, o);
   const ictl::LissajousPath<double> path({0.35, -0.4}, 0.25, 3.0, 2.0);
 
   SimulatedRobot robot;

@@ -48,6 +48,7 @@ ictl_test(test_stiffness_scenarios)
 ictl_test(test_no_allocation)
 target_link_libraries(test_no_allocation PRIVATE ictl_allocation_counter)
 ictl_test(test_fixed_period)
+ictl_test(test_real_time_inputs)
 
 # Agreement with Orocos KDL, when Debian's liborocos-kdl-dev is installed.
 find_package(orocos_kdl QUIET)

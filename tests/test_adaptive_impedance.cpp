@@ -37,7 +37,8 @@ struct ConstantForce {
 
 Controller paper_controller(ictl::AccelerationSource src = ictl::AccelerationSource::filtered) {
   const auto s = ictl::scenarios::impedance_t2_ring();
-  return Controller(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0, src);
+  return Controller(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0, src,
+                    Controller::Options::unclipped());
 }
 
 TEST(AdaptiveImpedance, ClosedLoopIsEquation28a) {
@@ -151,7 +152,8 @@ TEST_P(RejectsInvalidGains, WithAMessageNamingTheCondition) {
   auto s = ictl::scenarios::impedance_t2_ring();
   GetParam().spoil(s);
   try {
-    const Controller c(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0);
+    const Controller c(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                       Controller::Options::unclipped());
     FAIL() << GetParam().what << " was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos)
@@ -205,10 +207,12 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(AdaptiveImpedance, AcceptsThePaperGains) {
   for (const auto& s :
        {ictl::scenarios::impedance_t1_lissajous(), ictl::scenarios::impedance_t2_ring()}) {
-    EXPECT_NO_THROW(Controller(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0)) << s.name;
+    EXPECT_NO_THROW(Controller(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                               Controller::Options::unclipped()))
+        << s.name;
     using TanhLaw = ictl::AdaptiveImpedanceController<Arm, ictl::TanhPotential<double, 2>>;
-    EXPECT_NO_THROW(
-        (TanhLaw(Arm(), ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0)));
+    EXPECT_NO_THROW((TanhLaw(Arm(), ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0,
+                             s.theta_k0, TanhLaw::Options::unclipped())));
   }
 }
 
@@ -250,7 +254,7 @@ TEST(AdaptiveImpedance, ReportsAnIndefiniteInertiaEstimate) {
   ictl::TaskReference<double, 2> ref;
   ref.x = m.x + Vec2(0.01, -0.02);
   for (const bool drop : {false, true}) {
-    Controller::Options o;
+    Controller::Options o = Controller::Options::unclipped();
     o.drop_indefinite_inertia = drop;
     const Controller law(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                          ictl::AccelerationSource::filtered, o);
@@ -269,7 +273,7 @@ TEST(AdaptiveImpedance, ReportsAnIndefiniteInertiaEstimate) {
     const Arm::JointMatrix delta_M = Arm::inertia(Arm::workspace(m.q), bad.theta_d_hat()) -
                                      Arm::inertia(Arm::workspace(m.q), s.theta_d0);
     // The law as written, recomputed from its own pieces: dropping delta_M differs by it exactly.
-    Controller::Options keep;
+    const Controller::Options keep = Controller::Options::unclipped();
     const Controller as_written(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                                 ictl::AccelerationSource::filtered, keep);
     const Vec2 u_law = as_written.evaluate(m, ref, bad).u;

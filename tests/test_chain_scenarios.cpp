@@ -90,7 +90,8 @@ std::vector<Eigen::VectorXd> impedance_trace(const Model& plant, const Model& la
   g.Lambda_k = s.gains.Lambda_k;
   g.lambda = s.gains.lambda;
   g.lambda_a = s.gains.lambda_a;
-  const Law law(law_model, ictl::PdPotential<double, 2>(s.K_P), g, theta_d0, s.theta_k0);
+  const Law law(law_model, ictl::PdPotential<double, 2>(s.K_P), g, theta_d0, s.theta_k0,
+                Law::Options::unclipped());
   using Loop =
       ictl::ClosedLoop<Model, Law, ictl::FreeSpace<double, 2>, ictl::LissajousPath<double>>;
   const Loop loop(plant, law, {}, ictl::LissajousPath<double>(s.x_o, s.rho, s.omega_a, s.omega_b));

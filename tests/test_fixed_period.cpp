@@ -94,8 +94,9 @@ TEST(FixedPeriod, SaturatingStiffnessLoopConvergesToTheContinuousLaw) {
 TEST(FixedPeriod, StepIsEvaluatePlusOneEulerStepOfTheState) {
   const auto s = ictl::scenarios::impedance_t2_ring();
   using Arm = ictl::TwoLinkArm<double>;
-  const ictl::AdaptiveImpedanceController<Arm> law(Arm(), ictl::PdPotential<double, 2>(s.K_P),
-                                                   s.gains, s.theta_d0, s.theta_k0);
+  using Law = ictl::AdaptiveImpedanceController<Arm>;
+  const Law law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                Law::Options::unclipped());
   ictl::Measurement<double, 2, 2> m;
   m.q = Eigen::Vector2d(0.2, 0.9);
   m.qd = Eigen::Vector2d(0.1, -0.3);

@@ -65,7 +65,7 @@ Trace run(const ictl::scenarios::ImpedanceScenario& s, double duration, double h
   using Loop = ictl::ClosedLoop<Arm, Ctrl, ictl::FreeSpace<double, 2>, Traj>;
   const Arm plant(Arm::table1_kinematics(), Arm::table1_dynamics(), Arm::Friction());
   const Ctrl ctrl(Arm(), Pd(s.K_P), s.gains, s.theta_d0, s.theta_k0,
-                  ictl::AccelerationSource::measured);
+                  ictl::AccelerationSource::measured, Ctrl::Options::unclipped());
   const Traj traj(s.x_o, s.rho, s.omega_a, s.omega_b);
   typename Loop::Options opt;
   opt.measured_acceleration = true;

@@ -125,10 +125,12 @@ TEST(NoAllocation, AdaptiveImpedanceEvaluateComputeAndStep) {
   using Arm = ictl::TwoLinkArm<double>;
   const auto s = ictl::scenarios::impedance_t2_ring();
   for (auto src : {ictl::AccelerationSource::filtered, ictl::AccelerationSource::measured}) {
-    const ictl::AdaptiveImpedanceController<Arm> law(Arm(), ictl::PdPotential<double, 2>(s.K_P),
-                                                     s.gains, s.theta_d0, s.theta_k0, src);
+    using Law = ictl::AdaptiveImpedanceController<Arm>;
+    const Law law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0, src,
+                  Law::Options::unclipped());
     const ictl::AdaptiveImpedanceController<Arm, ictl::TanhPotential<double, 2>> tanh_law(
-        Arm(), ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0, src);
+        Arm(), ictl::TanhPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0, src,
+        Law::Options::unclipped());
     ictl::Measurement<double, 2, 2> m;
     m.q = Vec2(0.2, 0.9);
     m.qd = Vec2(0.1, -0.3);
@@ -198,10 +200,11 @@ TEST(NoAllocation, OneClosedLoopRk4StepOfEachScenarioKind) {
     using Arm = ictl::TwoLinkArm<double>;
     using Law = ictl::AdaptiveImpedanceController<Arm>;
     using Loop = ictl::ClosedLoop<Arm, Law, ictl::RingSurface<double>, ictl::CirclePath<double>>;
-    const Loop loop(
-        Arm(), Law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0),
-        ictl::RingSurface<double>(s.x_o, s.rho_e, s.k_e),
-        ictl::CirclePath<double>(s.x_o, s.rho, s.omega_a));
+    const Loop loop(Arm(),
+                    Law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                        Law::Options::unclipped()),
+                    ictl::RingSurface<double>(s.x_o, s.rho_e, s.k_e),
+                    ictl::CirclePath<double>(s.x_o, s.rho, s.omega_a));
     expect_rk4_step_allocation_free(
         loop, loop.initial_state(ictl::scenarios::initial_joints(s), Vec2::Zero()));
     // The proof's loop, with the algebraic loop in qdd solved.
@@ -209,7 +212,7 @@ TEST(NoAllocation, OneClosedLoopRk4StepOfEachScenarioKind) {
     opt.measured_acceleration = true;
     const Loop ideal(Arm(Arm::table1_kinematics(), Arm::table1_dynamics(), Arm::Friction()),
                      Law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0,
-                         s.theta_k0, ictl::AccelerationSource::measured),
+                         s.theta_k0, ictl::AccelerationSource::measured, Law::Options::unclipped()),
                      ictl::RingSurface<double>(s.x_o, s.rho_e, s.k_e),
                      ictl::CirclePath<double>(s.x_o, s.rho, s.omega_a), opt);
     expect_rk4_step_allocation_free(

@@ -84,7 +84,7 @@ template <bool Flip>
 Trace run(bool posture, double duration) {
   using Ctrl = Mutant<Flip>;
   using Loop = ictl::ClosedLoop<Panda, Ctrl, ictl::FreeSpace<double, 3>, Circle>;
-  Law::Options o;
+  Law::Options o = Law::Options::unclipped();
   if (posture) {
     o.posture = ready();
     o.posture_stiffness.setConstant(20);
@@ -163,7 +163,7 @@ TEST(RedundantImpedance, FlippedSignInAdaptationLaw17IsCaught) {
 TEST(RedundantImpedance, ThePostureTermHasNoTaskEffect) {
   // The same evaluation with the posture term on and off: the commands differ by N^T tau_n, and
   // J M0^-1 of that difference is zero (the task acceleration under M0^ is the same).
-  Law::Options o;
+  Law::Options o = Law::Options::unclipped();
   o.posture = ready();
   o.posture_stiffness.setConstant(30);
   o.posture_damping.setConstant(4);
@@ -171,7 +171,7 @@ TEST(RedundantImpedance, ThePostureTermHasNoTaskEffect) {
   const Law with(panda(), ictl::PdPotential<double, 3>(Vec3::Constant(3000)), gains(), thd0,
                  panda().kinematic_parameters(), ictl::AccelerationSource::filtered, o);
   const Law without(panda(), ictl::PdPotential<double, 3>(Vec3::Constant(3000)), gains(), thd0,
-                    panda().kinematic_parameters());
+                    panda().kinematic_parameters(), Law::Options::unclipped());
   Law::MeasurementType m;
   m.q = ready() + 0.2 * Vec7::Ones();
   m.qd = 0.3 * Vec7::Ones();

@@ -27,12 +27,6 @@ using Impedance = ictl::AdaptiveImpedanceController<Arm>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-#define EXPECT_REJECTED(statement, ...)                                                      \
-  do {                                                                                       \
-    const std::string msg_ = ictl_support::rejection([&] { static_cast<void>(statement); }); \
-    EXPECT_NE(msg_.find(__VA_ARGS__), std::string::npos) << "message: " << msg_;             \
-  } while (0)
-
 // --- 1. Validation at construction -----------------------------------------------------------
 
 TEST(Validation, EveryConstructorNamesTheParameterItsValueAndTheCondition) {
@@ -105,7 +99,8 @@ TEST(Validation, EveryConstructorNamesTheParameterItsValueAndTheCondition) {
 
   // The closed loop's actuator limits.
   const auto s = ictl::scenarios::impedance_t1_lissajous();
-  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0);
+  const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
+                      Impedance::Options::unclipped());
   using Loop =
       ictl::ClosedLoop<Arm, Impedance, ictl::FreeSpace<double, 2>, ictl::LissajousPath<double>>;
   Loop::Options lo;
@@ -193,7 +188,7 @@ TEST(Validation, EveryGainLeftUnsetIsRejectedByName) {
 TEST(Validation, ControllerSafetyOptions) {
   const auto s = ictl::scenarios::impedance_t1_lissajous();
   auto make = [&](auto edit) {
-    Impedance::Options o;
+    Impedance::Options o = Impedance::Options::unclipped();
     edit(o);
     Impedance(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
               ictl::AccelerationSource::filtered, o);
@@ -420,7 +415,7 @@ TEST(Projection, EstimatesStayInTheirBox) {
   // [AI] Test 1 takes theta_d1^ to 60 in its first 0.2 s (Gamma_d1 = 2000); a box [1, 4] holds it.
   auto s = ictl::scenarios::impedance_t1_lissajous();
   s.duration = 3.0;
-  Impedance::Options o;
+  Impedance::Options o = Impedance::Options::unclipped();
   o.theta_d_min(0) = 1.0;
   o.theta_d_max(0) = 4.0;
   o.theta_k_min = Vec2(0.4, 0.4);
@@ -455,7 +450,7 @@ TEST(Divergence, TheSimulatorNamesTheTimeAndTheVariable) {
   // (41) as printed at h = 1e-4 s, with the law's fault bounds opened so it does not fall back to
   // holding: the closed loop blows up within 0.2 s and the simulator says when and what.
   const auto s = ictl::scenarios::impedance_t2_ring();
-  Impedance::Options o;
+  Impedance::Options o = Impedance::Options::unclipped();
   o.bounds.q = o.bounds.qd = o.bounds.x = o.bounds.fe = o.bounds.qdd = 1e300;
   const Impedance law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0,
                       ictl::AccelerationSource::filtered, o);

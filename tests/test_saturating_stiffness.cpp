@@ -389,11 +389,15 @@ TEST(StiffnessEnvelope, ReproducesThePapersDesignNumbersAndIsTheLargest) {
                                                               1.02 * er.M_D, form);
     EXPECT_FALSE(bigger.sufficient());
   }
-  // A null-space bound takes its share of the headroom: u_M = min (T_i - B_gi - B_n)/B_Ji.
+  // A null-space bound takes its share of the headroom: u_M = min ((1 - kappa) T_i - B_gi -
+  // B_n)/B_Ji.
   const auto en = ictl::stiffness_envelope<double, 3, 3>(
       Vec3(50, 150, 15), r.gravity_bound(), r.jacobian_bound(), ictl::StiffnessForm::sp_sd,
       Vec3(1, 1, 1), Vec3::Constant(0.1), 0.01, 2.0);
-  EXPECT_NEAR(en.design.u_M, (15 - r.gravity_bound()(2) - 2.0) / r.jacobian_bound()(2), 1e-12);
+  EXPECT_NEAR(en.design.u_M,
+              ((1 - ictl::design_slack<double>()) * 15 - r.gravity_bound()(2) - 2.0) /
+                  r.jacobian_bound()(2),
+              1e-12);
   EXPECT_NE(ictl_support::rejection([&] {
               ictl::stiffness_envelope<double, 3, 3>(Vec3(50, 150, 2), r.gravity_bound(),
                                                      r.jacobian_bound(), ictl::StiffnessForm::spd,

@@ -28,6 +28,8 @@ const char* status_name(ControlStatus s) {
       return "invalid_measurement";
     case ControlStatus::non_finite:
       return "non_finite";
+    case ControlStatus::invalid_period:
+      return "invalid_period";
   }
   return "unknown";
 }
@@ -125,8 +127,7 @@ struct StiffnessOf final : StiffnessBase {
                             py::handle x_d, py::handle xd_d) const {
     const auto m = measurement<N, M>(q, qd, x, fe, py::none());
     const auto r = reference<M>(x_d, xd_d, py::float_(0.0));
-    typename Law::State s;
-    return ictl::step(law, m, r, s, 0.0);  // no state: one tick is one evaluation
+    return law.evaluate(m, r, typename Law::State());  // no state: a tick is an evaluation
   }
   py::dict evaluate(py::handle q, py::handle qd, py::handle x, py::handle fe, py::handle x_d,
                     py::handle xd_d) const override {
@@ -297,7 +298,8 @@ std::shared_ptr<AdaptiveBase> make_adaptive_with(const Model& mdl, const Adaptiv
     using V = std::decay_t<decltype(field)>;
     field = h.is_none() ? V::Constant(fallback) : V(vec<V::RowsAtCompileTime>(h, name, true));
   };
-  opt(a.torque_limit, o.torque_limit, "torque_limit", inf);
+  // No default: left out, the law rejects it by name (inf is the explicit choice of none).
+  opt(a.torque_limit, o.torque_limit, "torque_limit", std::numeric_limits<double>::quiet_NaN());
   opt(a.theta_d_min, o.theta_d_min, "theta_d_min", -inf);
   opt(a.theta_d_max, o.theta_d_max, "theta_d_max", inf);
   opt(a.theta_k_min, o.theta_k_min, "theta_k_min", -inf);

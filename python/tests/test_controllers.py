@@ -8,7 +8,8 @@ import ictl
 
 PAPER_AI = dict(M_d=2, B_d=50, K_d=150, K_D=2000, Gamma_d=[200, 0.0007, 0.08, 20, 0.15],
                 Gamma_k=1.2, Lambda_k=50, lambda_=10, lambda_a=1 / 60, K_P=15000,
-                theta_d0=[2.0, 0.15, 0.15, 30.0, 1.0], theta_k0=[0.5, 0.6])
+                theta_d0=[2.0, 0.15, 0.15, 30.0, 1.0], theta_k0=[0.5, 0.6],
+                torque_limit=float("inf"))
 
 
 def panda():
@@ -127,6 +128,10 @@ def test_adaptive_law_rejects_unset_and_invalid_gains():
     del missing["Gamma_k"]
     with pytest.raises(TypeError):
         ictl.AdaptiveImpedance(arm, **missing)
+    unlimited = dict(PAPER_AI)
+    del unlimited["torque_limit"]
+    with pytest.raises(ValueError, match=r"torque_limit\[1\] was not set"):
+        ictl.AdaptiveImpedance(arm, **unlimited)
     with pytest.raises(ValueError, match="Gamma_d must have shape"):
         ictl.AdaptiveImpedance(arm, **dict(PAPER_AI, Gamma_d=[1, 2]))
     with pytest.raises(ValueError, match="potential"):

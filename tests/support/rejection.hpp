@@ -18,3 +18,10 @@ inline std::string rejection(const std::function<void()>& f) {
 }
 
 }  // namespace ictl_support
+
+/// Expects `statement` to throw std::invalid_argument whose message contains the given text.
+#define EXPECT_REJECTED(statement, ...)                                                      \
+  do {                                                                                       \
+    const std::string msg_ = ictl_support::rejection([&] { static_cast<void>(statement); }); \
+    EXPECT_NE(msg_.find(__VA_ARGS__), std::string::npos) << "message: " << msg_;             \
+  } while (0)

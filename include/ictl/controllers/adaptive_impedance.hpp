@@ -144,13 +144,13 @@ struct AdaptiveImpedanceGains {
   Scalar lambda_a = detail::unset<Scalar>();  ///< time constant of the acceleration filter [s]
 };
 
-/// Safety and adaptation options of the adaptive impedance law; the defaults change nothing of the
-/// law as published (infinite limits and boxes).
+/// Safety and adaptation options of the adaptive impedance law. torque_limit must be given; the
+/// other defaults change nothing of the law as published (infinite boxes, no posture term).
 template <typename Scalar, int N, int R, int P>
 struct AdaptiveImpedanceOptions {
-  /// |u_i| <= torque_limit_i always (the safe commands too). Infinite: no clipping in the law.
-  Vector<Scalar, N> torque_limit =
-      Vector<Scalar, N>::Constant(std::numeric_limits<Scalar>::infinity());
+  /// |u_i| <= torque_limit_i always (the safe commands too). No default: the actuator limits T_i,
+  /// or infinity for a law that is not clipped (the papers' runs), as an explicit choice.
+  Vector<Scalar, N> torque_limit = Vector<Scalar, N>::Constant(detail::unset<Scalar>());
   /// Readings beyond these are faults (docs/reliability.md).
   MeasurementBounds<Scalar> bounds{};
   /// J^ counts as near singular when its conditioning |det J^| / ||J^||_F^2 (about sigma_min /
@@ -176,6 +176,14 @@ struct AdaptiveImpedanceOptions {
   /// false, the law as written (the output reports it); true, delta_M of (25) is dropped for that
   /// evaluation, i.e. M^ is replaced by M0^, which validation keeps positive definite.
   bool drop_indefinite_inertia = false;
+
+  /// Options of a law whose command is not clipped (torque_limit infinite): the law as published,
+  /// for a plant whose own actuators, or no one, limit the torque. The explicit way to say so.
+  static AdaptiveImpedanceOptions unclipped() {
+    AdaptiveImpedanceOptions o;
+    o.torque_limit.setConstant(std::numeric_limits<Scalar>::infinity());
+    return o;
+  }
 };
 
 /// The adaptive impedance controller of [AI], for any model providing the parameterised kinematics,
@@ -225,10 +233,16 @@ class AdaptiveImpedanceController {
   /// \param theta_d0  theta_d^(0); M0^ is the model's inertia at it and must be positive definite
   /// \param theta_k0  theta_k^(0)
   /// \param acceleration where qdd comes from: the filter of [AI] Section 5, or the measurement
-  /// \param options   torque limits, fault bounds, singularity threshold, boxes of the estimates
+  /// \param options   torque limits (required: Options::torque_limit, or Options::unclipped()),
+  ///                  fault bounds, singularity threshold, boxes of the estimates
   /// \throws std::invalid_argument naming the violated condition: positive definite diagonal gains,
   ///         (12) b_di >= sqrt(4 k_di m_di), (20) min k_Di > max m_di, M0^ > 0, lambda, lambda_a >
-  ///         0.
+  ///         0, a torque limit given and > 0.
+  AdaptiveImpedanceController(const Model& model, const Potential& potential, const Gains& gains,
+                              const DynParams& theta_d0, const KinParams& theta_k0,
+                              const Options& options)
+      : AdaptiveImpedanceController(model, potential, gains, theta_d0, theta_k0,
+                                    AccelerationSource::filtered, options) {}
   AdaptiveImpedanceController(const Model& model, const Potential& potential, const Gains& gains,
                               const DynParams& theta_d0, const KinParams& theta_k0,
                               AccelerationSource acceleration = AccelerationSource::filtered,
@@ -251,6 +265,8 @@ class AdaptiveImpedanceController {
   const KinParams& initial_kinematic_estimate() const { return theta_k0_; }
   AccelerationSource acceleration_source() const { return acceleration_; }
   const Options& options() const { return options_; }
+  /// The limits |u_i| <= T_i every command keeps (Options::torque_limit).
+  const JointVector& torque_limits() const { return options_.torque_limit; }
 
   /// Controller state at the first tick: initial estimates, filters at rest on the first
   /// measurement (z(0) = 0, W_k(0) = 0, x_fe(0) = 0, alpha(0) = 0).
@@ -542,7 +558,12 @@ class AdaptiveImpedanceController {
     model_.validate(theta_k0_, theta_d0_, where, "theta_k^(0)", "theta_d^(0)");
     const Options& o = options_;
     for (int i = 0; i < N; ++i) {
-      if (std::isnan(o.torque_limit(i)) || !(o.torque_limit(i) > 0)) {
+      if (std::isnan(o.torque_limit(i))) {
+        detail::fail(where, ": torque_limit[", i + 1,
+                     "] was not set: give Options::torque_limit the actuator limits T_i (or "
+                     "infinity for an unclipped law)");
+      }
+      if (!(o.torque_limit(i) > 0)) {
         detail::fail(where, ": torque_limit[", i + 1, "] = ", o.torque_limit(i),
                      " must be > 0 (infinity for none)");
       }

@@ -115,6 +115,25 @@ class SaturatingStiffnessController {
     // References: a chain returns its bounds by reference, a closed form by value (kept alive).
     const auto& B_g = model.gravity_bound();
     const auto& B_J = model.jacobian_bound();
+    // Every product of a gain with a valid reading must be finite: |xbar_j| <= 2 bounds.x, |xd_j|
+    // <= sum_i B_Ji bounds.qd, |qd_i| <= bounds.qd, |q_i - q_p,i| <= 2 bounds.q (an overflow there
+    // would reach a saturation as +-Inf or NaN and be cut to a wrong bound).
+    const Scalar e_max = 2 * gains.bounds.x, v_max = B_J.sum() * gains.bounds.qd;
+    for (int j = 0; j < M; ++j) {
+      if (!std::isfinite(gains.K_P(j) * e_max + gains.K_D(j) * v_max)) {
+        detail::fail(where, ": K_P[", j + 1, "] = ", gains.K_P(j), " and K_D[", j + 1,
+                     "] = ", gains.K_D(j),
+                     " overflow at the largest valid reading (|xbar| = ", e_max,
+                     " m, |xd| = ", v_max, " m/s): lower them or bounds.x, bounds.qd");
+      }
+    }
+    const Scalar root_n = std::sqrt(Scalar(N));
+    if (!std::isfinite(root_n * (gains.null_damping * gains.bounds.qd +
+                                 gains.posture_stiffness * 2 * gains.bounds.q))) {
+      detail::fail(where, ": null_damping = ", gains.null_damping,
+                   " and posture_stiffness = ", gains.posture_stiffness,
+                   " overflow at the largest valid reading: lower them or bounds.q, bounds.qd");
+    }
     for (int i = 0; i < N; ++i) {
       if (!(gains.T(i) > B_g(i) + B_n)) {
         detail::fail(where, ": T_", i + 1, " = ", gains.T(i), " must exceed the gravity bound B_g",
@@ -140,6 +159,8 @@ class SaturatingStiffnessController {
 
   const Model& model() const { return model_; }
   const Gains& gains() const { return gains_; }
+  /// The limits |u_i| <= T_i every command keeps (Gains::T).
+  const JointVector& torque_limits() const { return gains_.T; }
   const SaturationDesign<Scalar, N>& design() const { return design_; }
   const std::array<SatP, M>& s_P() const { return s_P_; }
   const std::array<SatD, M>& s_D() const { return s_D_; }
@@ -168,8 +189,9 @@ class SaturatingStiffnessController {
                   const State& /*s*/) const noexcept {
     const MeasurementBounds<Scalar>& b = gains_.bounds;
     const bool q_valid = detail::within(m.q, b.q);
-    const bool readings_valid = detail::all_of(detail::within(m.qd, b.qd), detail::within(m.x, b.x),
-                                               detail::within(ref.x, b.x));
+    const bool readings_valid =
+        detail::all_of(detail::within(m.qd, b.qd), detail::within(m.x, b.x),
+                       detail::within(ref.x, b.x), within_bounds_range(m.q));
     if (!detail::all_of(q_valid, readings_valid)) {
       return safe_command(m, q_valid);
     }
@@ -179,24 +201,29 @@ class SaturatingStiffnessController {
     const TaskVector xd = J * m.qd;
     out.xbar = m.x - ref.x;
     const TaskVector kx = gains_.K_P.cwiseProduct(out.xbar);
+    const TaskVector kv = gains_.K_D.cwiseProduct(xd);
     if (gains_.form == StiffnessForm::sp_sd) {
       for (int j = 0; j < M; ++j) {  // (20): -s_D(K_D xd) - s_P(K_P xbar)
-        out.u_x(j) = -s_D_[j](gains_.K_D(j) * xd(j)) - s_P_[j](kx(j));
+        out.u_x(j) = -s_D_[j](kv(j)) - s_P_[j](kx(j));
       }
     } else {
       for (int j = 0; j < M; ++j) {  // (23): -s_P(K_P xbar + K_D xd)
-        out.u_x(j) = -s_P_[j](kx(j) + gains_.K_D(j) * xd(j));
+        out.u_x(j) = -s_P_[j](kx(j) + kv(j));
       }
     }
-    out.u = J.transpose() * out.u_x + model_.gravity(ws);  // (7) with J^T g_x = g
+    const JointVector g = model_.gravity(ws);
+    out.u = J.transpose() * out.u_x + g;  // (7) with J^T g_x = g
     if constexpr (N > M) {
       out.u += null_space_torque(J, m);
     }
-    out.u = clip(out.u);
-    if (!detail::all_finite(out.u)) {
-      out.u.setZero();
+    // The saturations take NaN to 0: their arguments are checked, not only the command.
+    if (!detail::all_of(detail::all_finite(kx), detail::all_finite(kv),
+                        detail::all_finite(out.u))) {
+      out.u = safe_torque(g);
       out.status = ControlStatus::non_finite;
+      return out;
     }
+    out.u = clip(out.u);
     return out;
   }
 
@@ -274,7 +301,7 @@ class SaturatingStiffnessController {
                                 const MeasurementType& m) const noexcept {
     JointVector tau0 =
         -gains_.null_damping * m.qd - gains_.posture_stiffness * (m.q - gains_.posture);
-    const Scalar n = tau0.norm();
+    const Scalar n = tau0.stableNorm();  // no overflow of the squares
     if (n > gains_.null_bound) {
       tau0 *= gains_.null_bound / n;
     }
@@ -284,16 +311,31 @@ class SaturatingStiffnessController {
     return tau0 - J.transpose() * linalg::solve_symmetric(A, J * tau0);
   }
 
+  // The design's B_g and B_J hold where the model certified them (a prismatic joint's stroke);
+  // beyond it the bound (16) is not guaranteed, so such a reading is a fault.
+  bool within_bounds_range(const JointVector& q) const noexcept {
+    if constexpr (detail::has_bounds_range<Model>::value) {
+      return (q.cwiseAbs().array() <= model_.bounds_range().array()).all();
+    } else {
+      static_cast<void>(q);
+      return true;
+    }
+  }
+
   // |u_i| <= T_i: a no-op where the design's bound holds, the guarantee where it does not.
   JointVector clip(const JointVector& u) const { return u.cwiseMax(-gains_.T).cwiseMin(gains_.T); }
 
-  // The safe command on a faulty reading (docs/reliability.md): zero torque without a usable q
-  // (not even gravity can be compensated), gravity compensation within T otherwise.
+  // The safe command on a faulty reading or a non-finite law (docs/reliability.md): gravity
+  // compensation within T, or zero torque without a usable q or a finite gravity torque.
+  JointVector safe_torque(const JointVector& g) const noexcept {
+    return detail::all_finite(g) ? clip(g) : JointVector::Zero();
+  }
+
   Output safe_command(const MeasurementType& m, bool q_valid) const {
     Output out;
     out.status = ControlStatus::invalid_measurement;
     if (q_valid) {
-      out.u = clip(model_.gravity(model_.workspace(m.q)));
+      out.u = safe_torque(model_.gravity(model_.workspace(m.q)));
     }
     return out;
   }

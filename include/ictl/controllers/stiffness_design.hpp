@@ -33,6 +33,16 @@ enum class StiffnessForm {
   spd     ///< (23): s_d = s_P(K_P xbar + K_D xd) - s_P(K_P xbar)
 };
 
+/// The relative slack kappa of the design check: (19) reads u_M with the limits (1 - kappa) T_i, so
+/// a design that passes leaves every joint a margin of at least kappa T_i over the exact bound
+/// B_Ji |u_x| + B_gi + B_n, far above the rounding of the law's sums (a few ulps of T_i) and far
+/// below any margin a design is made with. The command is then below T_i by construction; the
+/// final clip to T_i is never what keeps it there.
+template <typename Scalar>
+constexpr Scalar design_slack() {
+  return Scalar(1e-9);
+}
+
 /// Which reading of the bound u_M a controller must meet.
 enum class DesignRule {
   sufficient,  ///< u_M = min_i (T_i - B_gi)/B_Ji, (19): |u_i| < T_i guaranteed
@@ -42,7 +52,7 @@ enum class DesignRule {
 /// The design check of (19) with (22) or (24), in both readings.
 template <typename Scalar, int N>
 struct SaturationDesign {
-  Vector<Scalar, N> headroom;  ///< (T_i - B_gi - B_n)/B_Ji (infinite where B_Ji = 0)
+  Vector<Scalar, N> headroom;  ///< ((1 - kappa) T_i - B_gi - B_n)/B_Ji (infinite where B_Ji = 0)
   Scalar u_M = 0;              ///< (19): the smallest headroom
   Scalar u_M_remark2 = 0;      ///< the largest finite headroom
   Scalar demand = 0;           ///< sqrt(sum (M_Pj + M_Dj)^2), (22), or sqrt(sum M_Pj^2), (24)
@@ -74,9 +84,9 @@ struct SaturationDesign {
 
 /// Computes the design check from the limits T, the bounds B_g (Property 1) and B_J (Property 2),
 /// the saturation bounds M_P, M_D (M_D unused for SPD) and, for a redundant arm, the bound B_n of
-/// its null-space torque: |u_i| <= B_Ji |u_x| + B_gi + B_n. A joint with B_Ji = 0 carries no task
-/// torque (infinite headroom; it needs T_i > B_gi + B_n only) and is left out of the Remark 2
-/// reading.
+/// its null-space torque: |u_i| <= B_Ji |u_x| + B_gi + B_n, with the limits reduced by the slack
+/// kappa (design_slack). A joint with B_Ji = 0 carries no task torque (infinite headroom; it needs
+/// T_i > B_gi + B_n only) and is left out of the Remark 2 reading.
 template <typename Scalar, int N, int M>
 SaturationDesign<Scalar, N> saturation_design(const Vector<Scalar, N>& T,
                                               const Vector<Scalar, N>& B_g,
@@ -89,8 +99,9 @@ SaturationDesign<Scalar, N> saturation_design(const Vector<Scalar, N>& T,
   d.null_bound = null_bound;
   d.u_M_remark2 = -std::numeric_limits<Scalar>::infinity();
   for (int i = 0; i < N; ++i) {
-    d.headroom(i) = B_J(i) > 0 ? (T(i) - B_g(i) - null_bound) / B_J(i)
-                               : std::numeric_limits<Scalar>::infinity();
+    d.headroom(i) = B_J(i) > 0
+                        ? ((1 - design_slack<Scalar>()) * T(i) - B_g(i) - null_bound) / B_J(i)
+                        : std::numeric_limits<Scalar>::infinity();
     if (B_J(i) > 0) {
       d.u_M_remark2 = std::max(d.u_M_remark2, d.headroom(i));
     }
@@ -246,7 +257,8 @@ struct StiffnessEnvelope {
 /// \param form    SP-SD (22) or SPD (24)
 /// \param weights w > 0 per task axis (their ratio matters, not their size)
 /// \param split   rho in [0, 1): the share of M_D in M_P + M_D per axis (SP-SD only)
-/// \param epsilon relative margin in (0, 1)
+/// \param epsilon relative margin in [kappa, 1): below the slack kappa (design_slack) a margin
+///                is rounding, and 1 - epsilon may equal 1
 /// \param null_bound B_n of a null-space term (0 for none)
 /// \throws std::invalid_argument for weights <= 0, a split or margin out of range, or limits that
 ///         leave no headroom (T_i <= B_gi + B_n)
@@ -261,8 +273,9 @@ StiffnessEnvelope<Scalar, N, M> stiffness_envelope(
   if (!((split.array() < Scalar(1)).all())) {
     detail::fail(where, ": every split must be < 1 (M_P > 0)");
   }
-  if (!(epsilon > Scalar(0) && epsilon < Scalar(1))) {
-    detail::fail(where, ": epsilon = ", epsilon, " must lie in (0, 1)");
+  if (!(epsilon >= design_slack<Scalar>() && epsilon < Scalar(1))) {
+    detail::fail(where, ": epsilon = ", epsilon, " must lie in [", design_slack<Scalar>(),
+                 ", 1): a smaller margin is below the rounding the design check allows for");
   }
   detail::require_non_negative(where, "null_bound", null_bound);
   for (int i = 0; i < N; ++i) {

@@ -39,8 +39,22 @@ enum class ControlStatus {
   ok,                 ///< the law as written
   singular_jacobian,  ///< J^ near singular: the law with a damped inverse; the state still advances
   invalid_measurement,  ///< a non-finite or absurd reading: safe command, the state frozen
-  non_finite            ///< the law produced a non-finite value: safe command, the state frozen
+  non_finite,           ///< the law produced a non-finite value: safe command, the state frozen
+  invalid_period  ///< the tick's dt is not a period (ictl::step): the law's command, the state held
 };
+
+/// The longest tick ictl::step accepts [s]: a torque loop slower than 1 Hz is a stalled loop, and a
+/// longer step would carry the controller's state (and a rate limit's allowance) that far.
+template <typename Scalar>
+constexpr Scalar longest_period() {
+  return Scalar(1);
+}
+
+/// dt is a period a tick can have: 0 < dt <= longest_period() (false for NaN).
+template <typename Scalar>
+bool valid_period(Scalar dt) noexcept {
+  return dt > Scalar(0) && dt <= longest_period<Scalar>();
+}
 
 /// Readings beyond these magnitudes are treated as sensor faults, like NaN and Inf.
 template <typename Scalar>
@@ -54,6 +68,14 @@ struct MeasurementBounds {
 
 namespace detail {
 
+/// A tick with an invalid period is reported unless the law already reported a fault (whose safe
+/// command and frozen state stand).
+inline ControlStatus with_period_fault(ControlStatus s) noexcept {
+  return s == ControlStatus::ok || s == ControlStatus::singular_jacobian
+             ? ControlStatus::invalid_period
+             : s;
+}
+
 /// True when `t.constrain(s)` is valid for a const T and an S&: a controller (or a closed loop)
 /// with a projection of its state, which ictl::step and ictl::simulate apply after every step.
 template <class T, class S, class = void>
@@ -61,6 +83,25 @@ struct has_constrain : std::false_type {};
 template <class T, class S>
 struct has_constrain<T, S,
                      std::void_t<decltype(std::declval<const T&>().constrain(std::declval<S&>()))>>
+    : std::true_type {};
+
+/// True when a model's certified bounds hold only over a range of q (`bounds_range()`, as a chain
+/// with prismatic joints gives); a model without it has bounds for every q.
+template <class T, class = void>
+struct has_bounds_range : std::false_type {};
+template <class T>
+struct has_bounds_range<T, std::void_t<decltype(std::declval<const T&>().bounds_range())>>
+    : std::true_type {};
+
+/// True when `t.tick(m, r, s, dt)` is valid: a controller that advances its own state over a tick
+/// (ictl::RateLimited), which ictl::step then calls instead of evaluate and forward Euler.
+template <class T, class = void>
+struct has_tick : std::false_type {};
+template <class T>
+struct has_tick<T, std::void_t<decltype(std::declval<const T&>().tick(
+                       std::declval<const typename T::MeasurementType&>(),
+                       std::declval<const typename T::Reference&>(),
+                       std::declval<typename T::State&>(), std::declval<typename T::Scalar>()))>>
     : std::true_type {};
 
 // Both checks run on every evaluation of a law: written without branches (and without Eigen's

@@ -149,7 +149,10 @@ void with_loop(const ImpedanceScenario& s, F&& f) {
     if (s.clip_torque) {
       options.torque_limit = s.torque_limit;
     }
-    const Loop loop(plant, Controller(plant, potential, s.gains, s.theta_d0, s.theta_k0),
+    // The law as published, unclipped: with clip_torque the plant's actuators limit it (2).
+    const Loop loop(plant,
+                    Controller(plant, potential, s.gains, s.theta_d0, s.theta_k0,
+                               Controller::Options::unclipped()),
                     environment, trajectory, options);
     f(loop, loop.initial_state(q0, Arm::JointVector::Zero()));
   };

@@ -184,7 +184,8 @@ struct ImpedanceSummary {
     damped += sig.output.status == ControlStatus::singular_jacobian;
     indefinite += !sig.output.inertia_estimate_positive;
     faults += sig.output.status == ControlStatus::invalid_measurement ||
-              sig.output.status == ControlStatus::non_finite;
+              sig.output.status == ControlStatus::non_finite ||
+              sig.output.status == ControlStatus::invalid_period;
     const double fe = sig.measurement.fe.norm();
     contact += fe > 0;
     if (sig.t >= 1.0) {  // after the initial transient
@@ -256,7 +257,8 @@ struct StiffnessSummary {
     V_prev_ = V;
     fe_max = std::max(fe_max, sig.measurement.fe.norm());
     faults += sig.output.status == ControlStatus::invalid_measurement ||
-              sig.output.status == ControlStatus::non_finite;
+              sig.output.status == ControlStatus::non_finite ||
+              sig.output.status == ControlStatus::invalid_period;
     xbar_end = sig.output.xbar;
     fe_end = sig.measurement.fe;
     qd_end = sig.measurement.qd.norm();

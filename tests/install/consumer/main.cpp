@@ -11,8 +11,10 @@ int main() try {
   }
   using Arm = ictl::TwoLinkArm<double>;
   const auto s = ictl::scenarios::impedance_t1_lissajous();
-  const ictl::AdaptiveImpedanceController<Arm> law(Arm(), ictl::PdPotential<double, 2>(s.K_P),
-                                                   s.gains, s.theta_d0, s.theta_k0);
+  using Law = ictl::AdaptiveImpedanceController<Arm>;
+  Law::Options o;
+  o.torque_limit << 150, 15;  // [AI] Section 5's actuators
+  const Law law(Arm(), ictl::PdPotential<double, 2>(s.K_P), s.gains, s.theta_d0, s.theta_k0, o);
   Arm::TaskVector x0 = Arm::position(Arm::workspace(Arm::JointVector(0.0, 1.5707963267948966)),
                                      Arm::table1_kinematics());
   ictl::Measurement<double, 2, 2> m;

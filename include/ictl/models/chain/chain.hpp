@@ -458,6 +458,10 @@ class ChainModel {
   const JointVector& gravity_bound() const { return B_g_; }
   /// B_Ji with ||J_i^T(q)|| <= B_Ji for every q within the prismatic limits.
   const JointVector& jacobian_bound() const { return B_J_; }
+  /// Where both bounds hold: |q_i| <= bounds_range()_i, the larger of the |limits| of a prismatic
+  /// joint whose stroke enters them (it moves the tool or a body away from an upstream axis);
+  /// infinite for any other joint (every angle of a revolute one is covered).
+  const JointVector& bounds_range() const { return range_; }
 
   /// The largest |g_i| and ||J_i^T|| over `samples` configurations drawn uniformly within the
   /// limits ([-pi, pi] for an unlimited revolute joint, [-1, 1] m for an unlimited prismatic one).
@@ -673,6 +677,7 @@ class ChainModel {
 
   // The certified bounds of the header comment.
   void compute_bounds(const Workspace& w0) {
+    range_.setConstant(std::numeric_limits<Scalar>::infinity());
     for (int i = 0; i < N; ++i) {
       const Vec3 zi = w0.z[i];
       auto perp = [&zi](const Vec3& v) { return (v - zi * zi.dot(v)).norm(); };
@@ -689,7 +694,10 @@ class ChainModel {
             const Scalar stroke = std::max(std::abs(lower_(k)), std::abs(upper_(k)));
             const Vec3 ak = w0.R0[k - 1] * Rf_[k] * axis_[k];
             const Scalar lever = parallel ? perp(ak) : Scalar(1);
-            reach += lever > 1e-12 ? lever * stroke : Scalar(0);
+            if (lever > 1e-12) {
+              reach += lever * stroke;
+              range_(k) = stroke;  // the bounds hold for |q_k| <= stroke only
+            }
           }
           if (!prismatic_[k] && w0.z[k].cross(zi).norm() > 1e-12) {
             parallel = false;
@@ -734,7 +742,7 @@ class ChainModel {
   KinParams theta_k_;
   std::array<int, R> frame_of_{};
   std::array<Vec3, R> direction_;
-  JointVector B_g_, B_J_;
+  JointVector B_g_, B_J_, range_;
 };
 
 }  // namespace ictl
