@@ -154,7 +154,9 @@ TEST(RedundantImpedance, VDoesNotIncreaseWithoutThePostureTerm) {
 TEST(RedundantImpedance, VDoesNotIncreaseWithThePostureTerm) { expect_v_does_not_increase(true); }
 
 TEST(RedundantImpedance, FlippedSignInAdaptationLaw17IsCaught) {
-  const Trace tr = run<true>(true, 0.3);
+  // The rise comes within the first 0.02 s (1.44e-6 there, 1.5e-6 over 0.3 s): a short run is
+  // enough to catch it, and keeps the sanitizer stage short.
+  const Trace tr = run<true>(true, 0.03);
   std::printf("flipped (17): largest step increase of V = %.3g (V(0) = %.5g)\n", tr.max_increase,
               tr.V0);
   EXPECT_GT(tr.max_increase, kIncreaseTolerance * tr.V0);

@@ -220,6 +220,32 @@ TEST(RedundantStiffness, TheNullSpaceTermIsValidated) {
             "accepted");
 }
 
+TEST(RedundantStiffness, AHugeNullDampingKeepsTheTermAtItsBound) {
+  // null_damping = 1e200 is valid (its products with valid readings are finite), but |k_N qd|^2
+  // overflowed in the norm and the term silently dropped to zero; now a self-motion gets the full
+  // M_N of damping torque.
+  Law::Gains g;
+  g.K_P = Vec3(3000, 3000, 3000);
+  g.K_D = Vec3(80, 80, 80);
+  g.T = ictl::chains::panda_torque_limits();
+  g.null_damping = 1e200;
+  g.null_bound = 1;
+  const Law law(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)));
+  Law::MeasurementType m;
+  m.q << 0.1, -M_PI / 4, 0.2, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  const auto w = panda().workspace(m.q);
+  const Eigen::Matrix<double, 3, 7> J = panda().jacobian(w);
+  m.qd = projected(J, Vec7(0.3, -0.2, 0.4, 0.1, -0.3, 0.2, 0.5));  // a self-motion
+  m.x = panda().position(w);
+  Law::Reference ref;
+  ref.x = m.x;
+  const auto out = law.evaluate(m, ref, {});
+  ASSERT_EQ(out.status, ictl::ControlStatus::ok);
+  const Vec7 null_torque = out.u - (J.transpose() * out.u_x + panda().gravity(w));
+  EXPECT_NEAR(null_torque.norm(), 1.0, 1e-6);
+  EXPECT_LT(null_torque.dot(m.qd), 0.0);  // it damps the self-motion
+}
+
 TEST(RedundantStiffness, TheRateLimitKeepsTheRateAndTheBound) {
   // A 1 kHz loop on the Panda with the 1000 N m/s limit: the law asks for more at the start (a
   // 5 cm step of the set point); the limited command never moves faster than 1 N m a tick, stays
