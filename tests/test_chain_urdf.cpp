@@ -285,10 +285,39 @@ TEST(ChainUrdf, EveryUrdfTheChainCannotRepresentIsRejectedByName) {
       <joint name="jc" type="prismatic"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/>
       <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)";
   expect(load_text(three, "c"), "3 moving joints, but the model has N = 2");
-  EXPECT_NE(ictl_support::rejection([] {
-              ictl::urdf::load_chain("/no/such.urdf", "a", "b");
-            }).find("cannot parse /no/such.urdf as URDF"),
-            std::string::npos);
+  // urdfdom's reason is in the message: a missing file, an empty text, two roots, NaN in an origin.
+  expect(ictl_support::rejection([] { ictl::urdf::load_chain("/no/such.urdf", "a", "b"); }),
+         "/no/such.urdf does not parse as URDF: urdfdom: ");
+  expect(ictl_support::rejection([] { ictl::urdf::load_chain_from_string("", "a", "b"); }),
+         "the text does not parse as URDF: urdfdom: ");
+  expect(load_text(std::string(kLinkB) + R"(<link name="other"/>)" +
+                   joint("continuous", R"(<axis xyz="0 1 0"/>)")),
+         "urdfdom: ");
+  expect(load_text(std::string(kLinkB) +
+                   R"(<joint name="jb" type="continuous"><parent link="a"/><child link="b"/>
+                   <origin xyz="0 nan 0.3"/><axis xyz="0 1 0"/></joint>)"),
+         "urdfdom: ");
+  // An inertial urdfdom cannot read: it used to drop it (with a line on stderr) and the arm lost
+  // the link's mass; now the file is refused with urdfdom's reason.
+  const std::string unread = R"(<link name="b"><inertial><origin xyz="0 nan 0"/><mass
+      value="0.8"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+      </link>)";
+  const std::string dropped = load_text(unread + joint("continuous", R"(<axis xyz="0 1 0"/>)"));
+  EXPECT_NE(dropped, "accepted");
+  std::printf("an unreadable inertial: %s\n", dropped.c_str());
+  // A mimic joint would become an independent one.
+  expect(load_text(std::string(kLinkB) +
+                   joint("continuous", R"(<axis xyz="0 1 0"/><mimic joint="ja" multiplier="2"/>)")),
+         "joint 'jb' mimics joint 'ja': a chain's joints move independently");
+  // Links that are each other's parents, away from the root: the walk up from the tip used to
+  // run until memory ran out.
+  const std::string cycle = std::string(kLinkB) + R"(<link name="c"/>
+      <joint name="jb" type="continuous"><parent link="c"/><child link="b"/><axis xyz="0 1 0"/>
+      </joint><joint name="jc" type="continuous"><parent link="b"/><child link="c"/>
+      <axis xyz="0 1 0"/></joint>)";
+  expect(load_text(cycle), "link 'b' is its own ancestor: the joints above 'b' form a cycle");
+  // A moving joint below the tip: the message says why and what to do.
+  expect(load_text(branch, "a"), "joint 'jb' below the tip link (at 'a') moves");
 }
 
 }  // namespace

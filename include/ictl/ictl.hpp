@@ -6,6 +6,9 @@
 
 #include "ictl/core/types.hpp"
 
+#include "ictl/models/chain/chain.hpp"
+#include "ictl/models/chain/panda.hpp"
+#include "ictl/models/chain/paper_robots.hpp"
 #include "ictl/models/friction.hpp"
 #include "ictl/models/inverse_kinematics.hpp"
 #include "ictl/models/rotradi.hpp"

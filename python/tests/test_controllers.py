@@ -71,7 +71,7 @@ TWO_JOINTS = """<robot name="two">
 def test_chain_rejections_are_named(tmp_path):
     with pytest.raises(ValueError, match="no link named 'nope'"):
         ictl.load_urdf(f"{ictl.model_dir()}/urdf/panda.urdf", "panda_link0", "nope")
-    with pytest.raises(ValueError, match="branches off the chain"):
+    with pytest.raises(ValueError, match="below the tip link .* moves"):
         ictl.load_urdf(f"{ictl.model_dir()}/urdf/panda.urdf", "panda_link0", "panda_link4")
     path = tmp_path / "two.urdf"
     path.write_text(TWO_JOINTS)

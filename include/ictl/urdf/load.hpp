@@ -3,13 +3,18 @@
 // ChainJoint (revolute, continuous, prismatic or fixed), each child link its body, with the links
 // hanging off the way through fixed joints merged into the body they are welded to (ictl::normalize
 // merges the fixed joints on the way). The tool point is given in the tip link's frame. Every
-// rejection throws std::invalid_argument naming the link or joint and the reason.
+// rejection throws std::invalid_argument naming the link or joint and the reason; what urdfdom
+// reports while parsing (through console_bridge) is part of the message, and a file urdfdom
+// parses only in part (an element it drops with an error, e.g. an inertial it cannot read) is
+// rejected rather than loaded without that part.
 #pragma once
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
+#include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Geometry>
@@ -20,6 +25,45 @@
 namespace ictl::urdf {
 
 namespace detail {
+
+// Collects the errors urdfdom logs (console_bridge) while it parses, for the exception's message.
+// The handler is process-wide while it is installed: load files from one thread at a time.
+class ParseLog : public console_bridge::OutputHandler {
+ public:
+  ParseLog() { console_bridge::useOutputHandler(this); }
+  ~ParseLog() override { console_bridge::restorePreviousOutputHandler(); }
+  ParseLog(const ParseLog&) = delete;
+  ParseLog& operator=(const ParseLog&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      errors_ += (errors_.empty() ? "" : "; ") + text;
+    }
+  }
+  const std::string& errors() const { return errors_; }
+
+ private:
+  std::string errors_;
+};
+
+// Parses with urdfdom; throws when it fails or drops part of the file with an error.
+template <class Parse>
+::urdf::ModelInterfaceSharedPtr parse(const std::string& where, const std::string& what,
+                                      Parse&& parse_with_urdfdom) {
+  ParseLog log;
+  ::urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom();
+  if (!model) {
+    ictl::detail::fail(where, ": ", what, " does not parse as URDF",
+                       log.errors().empty() ? "" : ": urdfdom: ", log.errors());
+  }
+  if (!log.errors().empty()) {
+    ictl::detail::fail(where, ": urdfdom read ", what,
+                       " only in part (it would load without "
+                       "what it could not read): ",
+                       log.errors());
+  }
+  return model;
+}
 
 inline Eigen::Matrix3d rotation(const ::urdf::Rotation& r) {
   return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
@@ -52,6 +96,12 @@ inline void weld_subtree(const std::string& where, const ::urdf::Link& link,
       continue;
     }
     if (j->type != ::urdf::Joint::FIXED) {
+      if (skip.empty()) {
+        ictl::detail::fail(where, ": joint '", j->name, "' below the tip link (at '", link.name,
+                           "') moves: its links load the arm in a way a chain ending at the tip "
+                           "cannot represent (choose a tip below it, or give the URDF that joint "
+                           "fixed to carry what hangs there as a rigid load)");
+      }
       ictl::detail::fail(where, ": joint '", j->name, "' branches off the chain at link '",
                          link.name,
                          "' and moves: a serial chain cannot represent it (choose another base or "
@@ -82,9 +132,15 @@ inline ChainDescription from_model(const ::urdf::ModelInterface& model, const st
   if (!link) {
     ictl::detail::fail(where, ": no link named '", tip, "'");
   }
-  // The joints from the tip up to the base.
+  // The joints from the tip up to the base (urdfdom accepts links that are each other's parents
+  // when the root is elsewhere: the walk stops at a link seen before).
   std::vector<::urdf::JointConstSharedPtr> joints;
+  std::set<std::string> seen;
   while (link->name != base) {
+    if (!seen.insert(link->name).second) {
+      ictl::detail::fail(where, ": link '", link->name, "' is its own ancestor: the joints above '",
+                         tip, "' form a cycle, and a URDF is a tree");
+    }
     if (!link->parent_joint) {
       ictl::detail::fail(where, ": link '", base, "' is not on the way from the root to '", tip,
                          "'");
@@ -96,6 +152,11 @@ inline ChainDescription from_model(const ::urdf::ModelInterface& model, const st
   d.name = model.getName();
   for (auto it = joints.rbegin(); it != joints.rend(); ++it) {
     const ::urdf::Joint& j = **it;
+    if (j.mimic && j.type != ::urdf::Joint::FIXED) {
+      ictl::detail::fail(
+          where, ": joint '", j.name, "' mimics joint '", j.mimic->joint_name,
+          "': a chain's joints move independently (coupled joints are not modelled)");
+    }
     ChainJoint c;
     c.name = j.name;
     switch (j.type) {
@@ -141,16 +202,16 @@ inline ChainDescription from_model(const ::urdf::ModelInterface& model, const st
 
 /// The chain of a URDF file from link `base` to link `tip`, with the tool point `tool` in the
 /// tip link's frame. Gravity is (0, 0, -9.81) in the base frame (URDF does not give it).
-/// \throws std::invalid_argument when the file does not parse, a link is missing, a joint on the
-///         way is floating or planar, a moving joint branches off the chain, or (in
-///         ictl::ChainModel) a body is unphysical
+/// \throws std::invalid_argument when the file is missing or does not parse (with urdfdom's
+///         reason), urdfdom drops part of it, a link is missing, the links above the tip form a
+///         cycle, a joint on the way is floating, planar or mimics another, a moving joint
+///         branches off the chain or hangs below the tip, or (in ictl::ChainModel) a body is
+///         unphysical
 inline ChainDescription load_chain(const std::string& path, const std::string& base,
                                    const std::string& tip,
                                    const Eigen::Vector3d& tool = Eigen::Vector3d::Zero()) {
-  const ::urdf::ModelInterfaceSharedPtr model = ::urdf::parseURDFFile(path);
-  if (!model) {
-    ictl::detail::fail("ictl::urdf::load_chain: cannot parse ", path, " as URDF");
-  }
+  const auto model =
+      detail::parse("ictl::urdf::load_chain", path, [&] { return ::urdf::parseURDFFile(path); });
   return detail::from_model(*model, path, base, tip, tool);
 }
 
@@ -158,10 +219,8 @@ inline ChainDescription load_chain(const std::string& path, const std::string& b
 inline ChainDescription load_chain_from_string(
     const std::string& xml, const std::string& base, const std::string& tip,
     const Eigen::Vector3d& tool = Eigen::Vector3d::Zero()) {
-  const ::urdf::ModelInterfaceSharedPtr model = ::urdf::parseURDF(xml);
-  if (!model) {
-    ictl::detail::fail("ictl::urdf::load_chain_from_string: the text does not parse as URDF");
-  }
+  const auto model = detail::parse("ictl::urdf::load_chain_from_string", "the text",
+                                   [&] { return ::urdf::parseURDF(xml); });
   return detail::from_model(*model, "text", base, tip, tool);
 }
 
