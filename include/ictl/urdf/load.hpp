@@ -12,6 +12,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <console_bridge/console.h>
@@ -64,6 +65,20 @@ template <class Parse>
   }
   return model;
 }
+
+// urdfdom's links own their children, so links that are each other's children (a cycle, which it
+// accepts away from the root) would never be freed: the model is unlinked when the load ends.
+struct Unlinked {
+  explicit Unlinked(::urdf::ModelInterfaceSharedPtr m) : model(std::move(m)) {}
+  Unlinked(const Unlinked&) = delete;
+  Unlinked& operator=(const Unlinked&) = delete;
+  ~Unlinked() {
+    for (auto& named : model->links_) {
+      named.second->child_links.clear();
+    }
+  }
+  ::urdf::ModelInterfaceSharedPtr model;
+};
 
 inline Eigen::Matrix3d rotation(const ::urdf::Rotation& r) {
   return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
@@ -210,18 +225,18 @@ inline ChainDescription from_model(const ::urdf::ModelInterface& model, const st
 inline ChainDescription load_chain(const std::string& path, const std::string& base,
                                    const std::string& tip,
                                    const Eigen::Vector3d& tool = Eigen::Vector3d::Zero()) {
-  const auto model =
-      detail::parse("ictl::urdf::load_chain", path, [&] { return ::urdf::parseURDFFile(path); });
-  return detail::from_model(*model, path, base, tip, tool);
+  const detail::Unlinked model{
+      detail::parse("ictl::urdf::load_chain", path, [&] { return ::urdf::parseURDFFile(path); })};
+  return detail::from_model(*model.model, path, base, tip, tool);
 }
 
 /// The same from URDF text.
 inline ChainDescription load_chain_from_string(
     const std::string& xml, const std::string& base, const std::string& tip,
     const Eigen::Vector3d& tool = Eigen::Vector3d::Zero()) {
-  const auto model = detail::parse("ictl::urdf::load_chain_from_string", "the text",
-                                   [&] { return ::urdf::parseURDF(xml); });
-  return detail::from_model(*model, "text", base, tip, tool);
+  const detail::Unlinked model{detail::parse("ictl::urdf::load_chain_from_string", "the text",
+                                             [&] { return ::urdf::parseURDF(xml); })};
+  return detail::from_model(*model.model, "text", base, tip, tool);
 }
 
 }  // namespace ictl::urdf
