@@ -240,11 +240,6 @@ class AdaptiveImpedanceController {
   ///         0, a torque limit given and > 0.
   AdaptiveImpedanceController(const Model& model, const Potential& potential, const Gains& gains,
                               const DynParams& theta_d0, const KinParams& theta_k0,
-                              const Options& options)
-      : AdaptiveImpedanceController(model, potential, gains, theta_d0, theta_k0,
-                                    AccelerationSource::filtered, options) {}
-  AdaptiveImpedanceController(const Model& model, const Potential& potential, const Gains& gains,
-                              const DynParams& theta_d0, const KinParams& theta_k0,
                               AccelerationSource acceleration = AccelerationSource::filtered,
                               const Options& options = Options())
       : model_(model),
@@ -257,6 +252,13 @@ class AdaptiveImpedanceController {
     validate();
     inv_M_d_ = gains_.M_d.cwiseInverse();
   }
+
+  /// The same with qdd from the filter of [AI] Section 5 (AccelerationSource::filtered).
+  AdaptiveImpedanceController(const Model& model, const Potential& potential, const Gains& gains,
+                              const DynParams& theta_d0, const KinParams& theta_k0,
+                              const Options& options)
+      : AdaptiveImpedanceController(model, potential, gains, theta_d0, theta_k0,
+                                    AccelerationSource::filtered, options) {}
 
   const Model& model() const { return model_; }
   const Gains& gains() const { return gains_; }
