@@ -5,14 +5,16 @@
 // line of robot-specific math. Exits non-zero when a run does not do what it should, so the
 // tutorial cannot rot.
 //
-//   ictl_urdf_arm [URDF_DIR]
+//   ictl_urdf_arm [URDF_DIR [OUT_DIR]]   (OUT_DIR: write each run's columns as CSV)
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <exception>
+#include <memory>
 #include <string>
 
 #include "ictl/ictl.hpp"
-#include "ictl/mujoco/plant.hpp"
+#include "ictl/mujoco/arm_run.hpp"
 #include "ictl/urdf/load.hpp"
 
 namespace {
@@ -21,7 +23,7 @@ using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 // The run's sensor: encoder noise and rounding, velocity, position and force-sensor noise.
-ictl::SensorModel<double, 6, 3> sensor() {
+ictl::SensorSettings<double, 6, 3> sensor() {
   ictl::SensorSettings<double, 6, 3> s;
   s.q_noise.setConstant(1e-5);
   s.qd_noise.setConstant(1e-3);
@@ -29,13 +31,41 @@ ictl::SensorModel<double, 6, 3> sensor() {
   s.fe_noise.setConstant(0.1);
   s.q_resolution.setConstant(1e-5);
   s.seed = 7;
-  return ictl::SensorModel<double, 6, 3>(s);
+  return s;
+}
+
+// The run's columns into OUT_DIR/urdf_arm_<name>.csv when a directory is given.
+struct Columns {
+  std::unique_ptr<ictl::CsvWriter> w;
+  ~Columns() {
+    if (w) {
+      w->close();
+    }
+  }
+};
+std::deque<Columns> files;
+
+template <class Environment, class Truth>
+auto csv(const std::string& out, const char* name, const Environment& env, const Truth& truth) {
+  ictl::CsvWriter* w = nullptr;
+  if (!out.empty()) {
+    files.emplace_back();
+    files.back().w = std::make_unique<ictl::CsvWriter>(out + "/urdf_arm_" + name + ".csv");
+    w = files.back().w.get();
+  }
+  return [w, &env, &truth](const auto& controller, const auto& sig) {
+    if (w != nullptr) {
+      ictl::record_arm_row(w->begin_row(), controller, sig, env, truth, true);
+      w->end_row();
+    }
+  };
 }
 
 }  // namespace
 
 int main(int argc, char** argv) try {
   const std::string file = std::string(argc > 1 ? argv[1] : ICTL_URDF_DIR) + "/puma560.urdf";
+  const std::string out = argc > 2 ? argv[2] : "";
   bool ok = true;
   auto check = [&](bool good, const char* what) {
     std::printf("  %s: %s\n", what, good ? "ok" : "FAILED");
@@ -90,71 +120,40 @@ int main(int argc, char** argv) try {
   }
 
   // The press: the tool 2 cm above a table, the set point 1 cm into it, at 1 kHz through the
-  // sensor, held by a 1000 N m/s rate limit as a robot's interface would.
+  // sensor, under a 1000 N m/s rate limit as a robot's interface would have, for 3 s from rest.
   Vec6 q0;
   q0 << 0, -M_PI / 4, M_PI / 2 + 0.3, 0, 0.6, 0;
   const Vec3 x0 = arm.position(arm.workspace(q0));
-  const ictl::PlaneSurface<double, 3> table(x0 - Vec3(0, 0, 0.02), Vec3::UnitZ(), 2e4);
-  const auto press = ictl::PiecewiseLinearPath<double, 3>::hold(x0 - Vec3(0, 0, 0.03));
-  using Limited = ictl::RateLimited<Stiffness>;
-  const Limited limited(stiffness, Vec6::Constant(1000), period);
-  using Press = ictl::ClosedLoop<Arm, Limited, ictl::PlaneSurface<double, 3>,
-                                 ictl::PiecewiseLinearPath<double, 3>>;
-  Press::Options po;
-  po.torque_limit = T;
-  const Press loop(arm, limited, table, press, po);
-  ictl::SampledSettings set;
-  set.period = period;
-  set.substeps = 10;
-  set.duration = 3.0;
-  const double fe_star =
-      table.force(press.at(0).x + stiffness.equilibrium(table, press.at(0).x), Vec3::Zero()).norm();
-  auto x_init = loop.initial_state(q0, Vec6::Zero());
-  x_init.tail<6>() = arm.gravity(arm.workspace(q0));  // the robot holding its pose
-  double fe_sim = 0, margin_sim = INFINITY;
-  int n_sim = 0;
-  ictl::TorqueRate<6> rate_sim;
-  ictl::simulate_sampled(loop, x_init, set, sensor(), [&](const auto& k) {
-    margin_sim = std::min(margin_sim, (T - k.output.u.cwiseAbs()).minCoeff());
-    rate_sim.add(k.t, k.output.u);
-    if (k.t >= 2.5) {  // the mean over the last 0.5 s at rest
-      fe_sim += k.measurement.fe.norm();
-      ++n_sim;
-    }
-  });
-  fe_sim /= n_sim;
-  std::printf(
-      "stiffness law, 1 kHz, library plant: |f_e| %.4f N at rest, (26) predicts %.4f N; smallest "
-      "torque margin %.3g N m; %s\n",
-      fe_sim, fe_star, margin_sim, rate_sim.report().c_str());
-  check(std::abs(fe_sim - fe_star) < 0.05 && margin_sim > 0 && !rate_sim.chatters(),
+  const ictl::SpaceEnvironment<double> table(
+      ictl::PlaneSurface<double, 3>(x0 - Vec3(0, 0, 0.02), Vec3::UnitZ(), 2e4));
+  const auto press = ictl::SpaceReference<double>::hold(x0 - Vec3(0, 0, 0.03));
+  ictl::ArmRunSettings<6> run;
+  run.q0 = q0;
+  run.duration = 3.0;
+  run.period = period;
+  run.sensor = sensor();
+  run.rate_limit.setConstant(1000);
+  const auto on_sim =
+      ictl::run_arm(arm, stiffness, table, press, run, csv(out, "press", table, arm));
+  std::printf("stiffness law, 1 kHz, library plant: %s\n", on_sim.report().c_str());
+  check(!on_sim.end.diverged && std::abs(on_sim.fe_tail - on_sim.fe_star) < 0.05 &&
+            on_sim.margin > 0 && !on_sim.rate.chatters(),
         "at rest at the force of (26), within the limits, no chatter");
 
   // MuJoCo loads the same URDF; from_urdf gives it the rotors, the step and RK4.
   const auto mj = ictl::mujoco::Model::from_urdf(file, puma, 1e-4);
   const ictl::mujoco::Plant<6, 3> plant(mj, mj.tool_body(puma), ictl::normalize(puma).tool,
                                         Eigen::Matrix3d::Identity());
-  ictl::mujoco::RunSettings rs;
-  rs.duration = 3.0;
-  rs.steps_per_tick = 10;
-  plant.set_state(q0, Vec6::Zero());
-  double fe_mj = 0;
-  int n_mj = 0;
-  ictl::TorqueRate<6> rate_mj;
-  const Limited limited_mj(stiffness, Vec6::Constant(1000), period, arm.gravity(arm.workspace(q0)));
-  ictl::mujoco::run(plant, limited_mj, table, press, T, rs, sensor(), [&](const auto& k) {
-    rate_mj.add(k.t, k.output.u);
-    if (k.t >= 2.5) {
-      fe_mj += k.measurement.fe.norm();
-      ++n_mj;
-    }
-  });
-  fe_mj /= n_mj;
-  std::printf("stiffness law, 1 kHz, MuJoCo: |f_e| %.4f N at rest; %s\n", fe_mj,
-              rate_mj.report().c_str());
-  check(std::abs(fe_mj - fe_star) < 0.05 && !rate_mj.chatters(), "MuJoCo alike");
+  const auto on_mj = ictl::mujoco::run_arm(plant, arm, stiffness, table, press, run,
+                                           csv(out, "press_mujoco", table, arm));
+  std::printf("stiffness law, 1 kHz, MuJoCo: %s\n", on_mj.report().c_str());
+  check(!on_mj.end.diverged && std::abs(on_mj.fe_tail - on_mj.fe_star) < 0.05 &&
+            !on_mj.rate.chatters(),
+        "MuJoCo alike");
 
-  // --- The adaptive impedance law: a circle with the tool length unknown (0.07 m for 0.10). ----
+  // --- The adaptive impedance law: a circle with the tool length unknown (0.07 m for 0.10), ----
+  // under the same rate limit (without it the sensor's velocity noise, through K_D, moves the
+  // command by up to 3.6 N m from tick to tick: the run report counts it as chatter).
   using ArmK = ictl::ChainModel<double, 6, 3, 1>;
   const ArmK armk(puma, Eigen::Matrix3d::Identity(),
                   {ictl::UncertainTranslation{"tool", Vec3::UnitZ()}});
@@ -181,46 +180,27 @@ int main(int argc, char** argv) try {
                             armk.dynamic_parameters(), tool_guess, io);
   std::printf("adaptive law, %s\n", impedance.sampled_loop().report().c_str());
   const Vec3 start = armk.position(armk.workspace(q0));
-  const ictl::Circle3Path<double> circle(start - Vec3(0.05, 0, 0), Vec3(0, 0.3, 1), start,
-                                         2 * M_PI / 4, 2.0);
-  using Track =
-      ictl::ClosedLoop<ArmK, Impedance, ictl::FreeSpace<double, 3>, ictl::Circle3Path<double>>;
-  Track::Options to;
-  to.torque_limit = T;
-  const Track track(armk, impedance, {}, circle, to);
-  set.duration = 12.0;
+  const auto circle = ictl::SpaceReference<double>::circle(
+      start - Vec3(0.05, 0, 0), Vec3(0, 0.3, 1), start, 2 * M_PI / 4, 2.0);
+  const ictl::SpaceEnvironment<double> free;
+  run.duration = 12.0;
   const double tool_true = armk.kinematic_parameters()(0);
-  double err_sim = 0, tool_sim = 0;
-  ictl::ErrorGrowth growth;
-  growth.duration = set.duration;
-  ictl::simulate_sampled(track, track.initial_state(q0, Vec6::Zero()), set, sensor(),
-                         [&](const auto& k) {
-                           if (k.t >= 10.0) {
-                             err_sim = std::max(err_sim, (k.reference.x - k.measurement.x).norm());
-                           }
-                           growth.add(k.t, k.output.xi.norm());
-                           tool_sim = k.controller_state.theta_k_hat()(0);
-                         });
-  std::printf(
-      "adaptive law, 1 kHz, library plant: last 2 s error %.3g mm, tool offset estimate %.4f m "
-      "(true %.4f); %s\n",
-      1e3 * err_sim, tool_sim, tool_true, growth.report().c_str());
-  check(err_sim < 2e-3 && std::abs(tool_sim - tool_true) < 2e-3 && !growth.growing(),
+  const auto track_sim =
+      ictl::run_arm(armk, impedance, free, circle, run, csv(out, "track", free, armk));
+  std::printf("adaptive law, 1 kHz, library plant: %s; tool offset estimate %.4f m (true %.4f)\n",
+              track_sim.report().c_str(), track_sim.theta_k_end(0), tool_true);
+  check(!track_sim.end.diverged && track_sim.error_tail < 2e-3 &&
+            std::abs(track_sim.theta_k_end(0) - tool_true) < 2e-3 && !track_sim.growth.growing() &&
+            !track_sim.rate.chatters(),
         "tracks to 2 mm, the tool identified to 2 mm");
 
-  rs.duration = 12.0;
-  plant.set_state(q0, Vec6::Zero());
-  double err_mj = 0, tool_mj = 0;
-  ictl::mujoco::run(plant, impedance, ictl::FreeSpace<double, 3>(), circle, T, rs, sensor(),
-                    [&](const auto& k) {
-                      if (k.t >= 10.0) {
-                        err_mj = std::max(err_mj, (k.reference.x - k.measurement.x).norm());
-                      }
-                      tool_mj = k.controller_state.theta_k_hat()(0);
-                    });
-  std::printf("adaptive law, 1 kHz, MuJoCo: last 2 s error %.3g mm, tool offset estimate %.4f m\n",
-              1e3 * err_mj, tool_mj);
-  check(err_mj < 2e-3 && std::abs(tool_mj - tool_true) < 2e-3, "MuJoCo alike");
+  const auto track_mj = ictl::mujoco::run_arm(plant, armk, impedance, free, circle, run,
+                                              csv(out, "track_mujoco", free, armk));
+  std::printf("adaptive law, 1 kHz, MuJoCo: %s; tool offset estimate %.4f m\n",
+              track_mj.report().c_str(), track_mj.theta_k_end(0));
+  check(!track_mj.end.diverged && track_mj.error_tail < 2e-3 &&
+            std::abs(track_mj.theta_k_end(0) - tool_true) < 2e-3,
+        "MuJoCo alike");
   return ok ? 0 : 1;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "ictl_urdf_arm: %s\n", e.what());

@@ -1,5 +1,5 @@
-// Everything of the library in one include (the optional MuJoCo adapter, ictl/mujoco/plant.hpp,
-// is included on its own: it needs MuJoCo).
+// Everything of the library in one include (the optional MuJoCo adapter, ictl/mujoco/plant.hpp
+// and ictl/mujoco/arm_run.hpp, is included on its own: it needs MuJoCo).
 #pragma once
 
 #include "ictl/version.hpp"
@@ -28,11 +28,14 @@
 #include "ictl/environment/free_space.hpp"
 #include "ictl/environment/plane.hpp"
 #include "ictl/environment/ring.hpp"
+#include "ictl/environment/space_environment.hpp"
 
 #include "ictl/trajectories/planar.hpp"
+#include "ictl/trajectories/space_reference.hpp"
 #include "ictl/trajectories/spatial.hpp"
 #include "ictl/trajectories/waypoints.hpp"
 
+#include "ictl/sim/arm_run.hpp"
 #include "ictl/sim/closed_loop.hpp"
 #include "ictl/sim/forward_dynamics.hpp"
 #include "ictl/sim/measurement_model.hpp"

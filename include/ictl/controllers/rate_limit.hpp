@@ -159,4 +159,14 @@ class RateLimited {
   JointVector u_before_;
 };
 
+/// The law under a RateLimited wrapper or not.
+template <class C>
+const C& law_of(const C& c) {
+  return c;
+}
+template <class C>
+const C& law_of(const RateLimited<C>& c) {
+  return c.controller();
+}
+
 }  // namespace ictl

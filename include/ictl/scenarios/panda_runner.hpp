@@ -14,15 +14,7 @@
 
 namespace ictl::scenarios {
 
-/// The law under a RateLimited wrapper or not.
-template <class C>
-const C& law_of(const C& c) {
-  return c;
-}
-template <class C>
-const C& law_of(const RateLimited<C>& c) {
-  return c.controller();
-}
+using ictl::law_of;
 
 /// What every Panda run reports: the command against the limits and its rate.
 struct PandaTorqueReport {

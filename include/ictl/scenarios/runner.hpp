@@ -27,32 +27,8 @@
 
 namespace ictl::scenarios {
 
-/// The sensor model of a run, the same level on every joint or axis (SensorSettings per axis).
-struct SensorLevels {
-  double q_noise = 0, qd_noise = 0, x_noise = 0, fe_noise = 0;  ///< standard deviations
-  double encoder = 0;  ///< q rounded to multiples of this [rad or m] (0: none)
-  double fe_bias = 0;  ///< force-sensor offset on every axis [N]
-  int delay = 0;       ///< readings this many periods late
-  std::uint64_t seed = 1;
-  bool any() const {
-    return q_noise > 0 || qd_noise > 0 || x_noise > 0 || fe_noise > 0 || encoder > 0 ||
-           fe_bias != 0 || delay > 0;
-  }
-};
-
-template <int N, int M>
-SensorModel<double, N, M> sensor_model(const SensorLevels& l) {
-  SensorSettings<double, N, M> s;
-  s.q_noise.setConstant(l.q_noise);
-  s.qd_noise.setConstant(l.qd_noise);
-  s.x_noise.setConstant(l.x_noise);
-  s.fe_noise.setConstant(l.fe_noise);
-  s.q_resolution.setConstant(l.encoder);
-  s.fe_bias.setConstant(l.fe_bias);
-  s.delay = l.delay;
-  s.seed = l.seed;
-  return SensorModel<double, N, M>(s);  // validates the levels
-}
+using ictl::sensor_model;
+using ictl::SensorLevels;
 
 /// How a scenario runs: continuous (period unset), or in a loop of `period` with the plant
 /// integrated at the scenario's step, read through `sensor`.
@@ -130,12 +106,7 @@ void record_row(Row& row, const Loop& loop, const Sig& sig, const StiffnessScena
 using ictl::ErrorGrowth;
 using ictl::TorqueRate;
 
-/// How a run ended: the time and state component where it diverged, if it did.
-struct RunEnd {
-  bool diverged = false;
-  double t = std::numeric_limits<double>::quiet_NaN();  ///< when (diverged runs)
-  std::string what;                                     ///< the divergence message
-};
+using ictl::RunEnd;
 
 /// The summary of an [AI] run, accumulated sample by sample.
 struct ImpedanceSummary {

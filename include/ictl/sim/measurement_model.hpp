@@ -65,6 +65,11 @@ struct SensorSettings {
   TaskVector fe_bias = TaskVector::Zero();  ///< a constant offset of the force sensor [N]
   int delay = 0;                            ///< readings arrive this many control periods late
   std::uint64_t seed = 1;                   ///< the noise is a function of the seed alone
+  /// Whether any reading is corrupted (the defaults: none).
+  bool any() const {
+    return !q_noise.isZero(0) || !qd_noise.isZero(0) || !x_noise.isZero(0) || !fe_noise.isZero(0) ||
+           !q_resolution.isZero(0) || !fe_bias.isZero(0) || delay != 0;
+  }
 };
 
 /// The library's sensor model: per tick, the true reading is corrupted (q: noise, then the
@@ -154,5 +159,41 @@ class SensorModel {
 
   Settings s_;
 };
+
+/// The sensor model of a run as a few numbers, the same level on every joint or axis (the runners
+/// of scenarios and arms, the Python module); SensorSettings sets them per axis.
+struct SensorLevels {
+  double q_noise = 0, qd_noise = 0, x_noise = 0, fe_noise = 0;  ///< standard deviations
+  double encoder = 0;  ///< q rounded to multiples of this [rad or m] (0: none)
+  double fe_bias = 0;  ///< force-sensor offset on every axis [N]
+  int delay = 0;       ///< readings this many periods late
+  std::uint64_t seed = 1;
+  bool any() const {
+    return q_noise > 0 || qd_noise > 0 || x_noise > 0 || fe_noise > 0 || encoder > 0 ||
+           fe_bias != 0 || delay > 0;
+  }
+};
+
+/// The per-axis settings of those levels.
+template <int N, int M>
+SensorSettings<double, N, M> sensor_settings(const SensorLevels& l) {
+  SensorSettings<double, N, M> s;
+  s.q_noise.setConstant(l.q_noise);
+  s.qd_noise.setConstant(l.qd_noise);
+  s.x_noise.setConstant(l.x_noise);
+  s.fe_noise.setConstant(l.fe_noise);
+  s.q_resolution.setConstant(l.encoder);
+  s.fe_bias.setConstant(l.fe_bias);
+  s.delay = l.delay;
+  s.seed = l.seed;
+  return s;
+}
+
+/// The SensorModel of those levels.
+/// \throws std::invalid_argument for a negative or non-finite level
+template <int N, int M>
+SensorModel<double, N, M> sensor_model(const SensorLevels& l) {
+  return SensorModel<double, N, M>(sensor_settings<N, M>(l));  // validates the levels
+}
 
 }  // namespace ictl

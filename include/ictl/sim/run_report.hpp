@@ -86,6 +86,7 @@ struct ErrorGrowth {
   double duration = 0;
   double early = 0, late = 0;
   double floor = 1e-3;
+  const char* name = "|xi~|";  ///< what the error is, for the report
   void add(double t, double e) {
     if (t > 0.1 * duration && t <= 0.35 * duration) {
       early = std::max(early, e);
@@ -98,10 +99,17 @@ struct ErrorGrowth {
   bool growing() const { return factor() > 10; }
   std::string report() const {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "|xi~| %.3g m early, %.3g m late (x%.3g): %s", early, late,
+    std::snprintf(buf, sizeof buf, "%s %.3g m early, %.3g m late (x%.3g): %s", name, early, late,
                   factor(), growing() ? "GROWING" : "not growing");
     return buf;
   }
+};
+
+/// How a run ended: the time and state component where it diverged, if it did.
+struct RunEnd {
+  bool diverged = false;
+  double t = std::numeric_limits<double>::quiet_NaN();  ///< when (diverged runs)
+  std::string what;                                     ///< the divergence message
 };
 
 }  // namespace ictl
