@@ -19,7 +19,9 @@ from ._ictl import (  # noqa: F401
     DesignRule,
     ImpedanceGains,
     ImpedanceScenario,
+    Environment,
     Model,
+    Reference,
     SaturatingStiffness,
     Sensor,
     StiffnessForm,
@@ -34,6 +36,7 @@ from ._ictl import (  # noqa: F401
     two_link_arm,
 )
 from ._paths import MODEL_DIR
+from .arm import ArmScenario, circle, free, hold, line, move, plane, simulate, waypoints  # noqa: F401
 from .scenarios import SCENARIOS, Run, run, scenario, scenario_names  # noqa: F401
 
 if have_urdf:

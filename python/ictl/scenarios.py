@@ -64,7 +64,7 @@ class Run:
 
 
 def run(scenario, *, period=None, sensor=None, loop=None, columns=True):
-    """Runs `scenario` (a scenario object or a name).
+    """Runs `scenario` (a scenario object, an ictl.ArmScenario or a name).
 
     period: None for the continuous formulation (the scenario's RK4 step), or the period [s] of a
         fixed-period loop (ictl::step, zero-order hold; the plant at the scenario's step).
@@ -74,10 +74,15 @@ def run(scenario, *, period=None, sensor=None, loop=None, columns=True):
         "sampled" (1 kHz, the 1000 N m/s rate limit; the default) or "continuous".
     columns: False to skip the columns (a sweep needs only the summary).
 
+    An ictl.ArmScenario (a user's arm) runs as its fields say; period, sensor and loop ("library",
+    "mujoco") override them when given.
+
     The simulation runs with the GIL released, so runs in threads use all cores. A run that
     diverges is not an exception: summary["diverged"] is True and the columns end there."""
     if isinstance(scenario, str):
         scenario = globals()["scenario"](scenario)
+    if hasattr(scenario, "build_law"):  # an ictl.ArmScenario: period None keeps its own
+        return scenario.run(period=period, sensor=sensor, loop=loop, columns=columns)
     panda = type(scenario).__name__.startswith("Panda")
     if panda:
         if period is not None:

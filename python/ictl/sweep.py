@@ -1,5 +1,6 @@
 """Parameter sweeps: one scenario over a grid or a seeded random sample of its parameters, one row
-of figures per run, on all cores (threads: each run releases the GIL) or on a Dask cluster.
+of figures per run, on all cores (threads: each run releases the GIL) or on a Dask cluster. The
+scenario is one of the library's, by name, or a user's arm (an ictl.ArmScenario object).
 
 A parameter is named by what it sets:
 
@@ -8,7 +9,9 @@ A parameter is named by what it sets:
   ``sensor.encoder``, ``sensor.delay``, ...; ictl.Sensor);
 - ``loop``: the Panda's loop ("sampled", "continuous") or "mujoco" for a paper scenario;
 - anything else: a field of the scenario object, with dots for nested fields
-  (``K_P``, ``gains.Gamma_d``, ``bound_scale``, ``plant_dynamics``); a scalar given for a vector
+  (``K_P``, ``gains.Gamma_d``, ``bound_scale``, ``plant_dynamics``; an arm's ``gains.K_D``,
+  ``gains.null_damping``, ``reference.omega``, ``environment.k_e``, ``duration``, ``loop``
+  "library" or "mujoco"); a scalar given for a vector
   field sets every component; an enum field (``form``, ``rule``) takes its name (``remark2``);
 - a name ending in ``*`` scales the scenario's own value instead (``gains.Gamma_d*`` = 0.1 is a
   tenth of the paper's Gamma_d).
@@ -25,6 +28,7 @@ import math
 import os
 import sys
 import time
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -69,6 +73,9 @@ def _set_path(obj, path, value, scale):
     for p in parents:
         obj = getattr(obj, p)
     if not hasattr(obj, leaf):
+        if isinstance(obj, SimpleNamespace) and not scale:  # an arm's gains: a keyword argument
+            setattr(obj, leaf, value)
+            return
         raise ValueError(f"the scenario has no field {path!r}")
     current = getattr(obj, leaf)
     members = getattr(type(current), "__members__", None)
@@ -84,9 +91,14 @@ def _set_path(obj, path, value, scale):
     setattr(obj, leaf, value)
 
 
+def _named(s):
+    return s if isinstance(s, str) else s.name
+
+
 def build(spec):
-    """The scenario object and the run options of one spec."""
-    s = scenario(spec["scenario"])
+    """The scenario object and the run options of one spec (its "scenario": a name, or an object
+    such as an ictl.ArmScenario, copied)."""
+    s = scenario(spec["scenario"]) if isinstance(spec["scenario"], str) else spec["scenario"].copy()
     options = {"period": None, "loop": None}
     sensor = {}
     for key, value in spec.items():
@@ -132,6 +144,7 @@ def run_row(spec):
     """Runs one spec and returns its row: the spec's values, then the run's figures. A run whose
     parameters the library rejects is a row too, with `error` set (and no figures)."""
     row = dict(spec)
+    row["scenario"] = _named(spec["scenario"])
     try:
         s, options = build(spec)
         if "sensor" in options:
@@ -267,7 +280,7 @@ def execute(specs, workers=None, scheduler=None, progress=False):
 
 def sweep(name, *, grid=None, sample=None, runs=None, seed=0, fixed=None, workers=None,
           scheduler=None, progress=False):
-    """Sweeps scenario `name` over `grid` (dict of name -> values) or `runs` draws from `sample`
+    """Sweeps scenario `name` (a name, or a scenario object such as an ictl.ArmScenario) over `grid` (dict of name -> values) or `runs` draws from `sample`
     (dict of name -> (low, high[, "log"])), with `fixed` values in every run; returns a Table.
     See execute() for workers and scheduler."""
     if (grid is None) == (sample is None):
@@ -278,7 +291,8 @@ def sweep(name, *, grid=None, sample=None, runs=None, seed=0, fixed=None, worker
         specs = sample_specs(name, sample, runs, seed, fixed)
     else:
         specs = grid_specs(name, grid, fixed)
-    scenario(name)  # an unknown name fails here, not in every run
+    if isinstance(name, str):
+        scenario(name)  # an unknown name fails here, not in every run
     return execute(specs, workers=workers, scheduler=scheduler, progress=progress)
 
 

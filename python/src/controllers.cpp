@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 
+#include "arm.hpp"
 #include "ictl/controllers/adaptive_impedance.hpp"
 #include "ictl/controllers/fixed_period.hpp"
 #include "ictl/controllers/potentials.hpp"
@@ -140,6 +141,8 @@ struct StiffnessBase {
   virtual py::dict design() const = 0;
   virtual py::dict static_accuracy(py::handle q) const = 0;
   virtual py::dict sampled_loop() const = 0;
+  virtual py::tuple simulate(const ArmRunArgs& a) const = 0;
+  ModelPtr model;  ///< what it was built on: the plant of ictl.simulate unless told
 };
 
 template <class Model>
@@ -173,6 +176,7 @@ struct StiffnessOf final : StiffnessBase {
   }
   py::dict design() const override { return design_dict(law.design()); }
   py::dict sampled_loop() const override { return sampled_dict(law.sampled_loop()); }
+  py::tuple simulate(const ArmRunArgs& a) const override { return simulate_any(law, a); }
   py::dict static_accuracy(py::handle q) const override {
     const auto a = law.static_accuracy(vec<N>(q, "q"));
     py::dict d;
@@ -233,6 +237,7 @@ std::shared_ptr<StiffnessBase> make_stiffness(const ModelPtr& model, py::handle 
         const auto sd = per_axis<M>([&](int j) { return typename Impl::SatD(md(j)); });
         made = std::make_shared<Impl>(typename Impl::Law(mdl, g, sp, sd));
       });
+  made->model = model;
   return made;
 }
 
@@ -251,6 +256,8 @@ struct AdaptiveBase {
   virtual py::object theta_k() const = 0;
   virtual py::object state() const = 0;
   virtual py::dict sampled_loop() const = 0;
+  virtual py::tuple simulate(const ArmRunArgs& a) const = 0;
+  ModelPtr model;  ///< what it was built on: the plant of ictl.simulate unless told
 };
 
 template <class Law>
@@ -298,6 +305,7 @@ struct AdaptiveOf final : AdaptiveBase {
     return s ? py::object(to_numpy(*s)) : py::object(py::none());
   }
   py::dict sampled_loop() const override { return sampled_dict(law.sampled_loop()); }
+  py::tuple simulate(const ArmRunArgs& a) const override { return simulate_any(law, a); }
 };
 
 struct AdaptiveArgs {
@@ -371,6 +379,7 @@ std::shared_ptr<AdaptiveBase> make_adaptive(const ModelPtr& model, const Adaptiv
           throw py::value_error("potential must be 'pd' or 'tanh', got '" + a.potential + "'");
         }
       });
+  made->model = model;
   return made;
 }
 
@@ -480,6 +489,33 @@ definite.)")
                              "The sampled-loop check at loop_period (construction rejects an "
                              "unstable damping): per gain T lambda, the joint, the verdict and the "
                              "largest stable and smooth scales; empty findings without a period");
+
+  auto simulate = [](py::object law, const SpaceReference<double>& reference,
+                     const SpaceEnvironment<double>& environment, py::handle q0, double duration,
+                     py::handle qd0, double period, double step, std::optional<SensorLevels> sensor,
+                     py::handle rate_limit, ModelPtr plant, const std::string& mujoco,
+                     double mujoco_timestep, bool columns) {
+    ArmRunArgs a{plant,      reference,       environment, q0,   qd0,
+                 rate_limit, duration,        period,      step, sensor,
+                 mujoco,     mujoco_timestep, columns};
+    if (py::isinstance<StiffnessBase>(law)) {
+      const auto& l = law.cast<const StiffnessBase&>();
+      if (!a.plant) {
+        a.plant = l.model;
+      }
+      return l.simulate(a);
+    }
+    const auto& l = law.cast<const AdaptiveBase&>();  // a TypeError for anything else
+    if (!a.plant) {
+      a.plant = l.model;
+    }
+    return l.simulate(a);
+  };
+  m.def("_simulate", simulate, py::arg("law"), py::arg("reference"), py::arg("environment"),
+        py::arg("q0"), py::arg("duration"), py::arg("qd0") = py::none(), py::arg("period") = 0.0,
+        py::arg("step") = 1e-4, py::arg("sensor") = py::none(), py::arg("rate_limit") = py::none(),
+        py::arg("plant") = py::none(), py::arg("mujoco") = "", py::arg("mujoco_timestep") = 1e-4,
+        py::arg("columns") = true);
 
   m.def(
       "tune",

@@ -15,9 +15,11 @@ namespace {
 
 template <int N>
 ModelPtr make_chain(const ChainDescription& d, const Eigen::Vector3d& axis) {
-  return std::make_shared<ModelOf<Chain<N>>>(
+  auto m = std::make_shared<ModelOf<Chain<N>>>(
       Chain<N>(d, Eigen::Matrix3d::Identity(), {UncertainTranslation{"tool", axis}}),
       d.name.empty() ? "chain" : d.name);
+  m->description = d;
+  return m;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -23,6 +24,8 @@ using Chain = ChainModel<double, N, 3, 1>;
 
 struct ModelBase {
   virtual ~ModelBase() = default;
+  /// A chain's description (the MuJoCo plant of its file needs the armature and joint names).
+  std::optional<ChainDescription> description;
   virtual std::string name() const = 0;
   virtual int dof() const = 0;
   virtual int task_dim() const = 0;

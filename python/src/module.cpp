@@ -5,7 +5,7 @@
 
 PYBIND11_MODULE(_ictl, m) {
   namespace py = pybind11;
-  using ictl::scenarios::SensorLevels;
+  using ictl::SensorLevels;
   m.doc() = "ictl: interaction controllers for robot manipulators (C++ extension)";
   m.attr("__version__") = ICTL_VERSION_STRING;
 
@@ -23,7 +23,7 @@ on q, qd, x, f_e; encoder resolution of q; force-sensor bias; a delay in periods
              l.fe_bias = fe_bias;
              l.delay = delay;
              l.seed = seed;
-             ictl::scenarios::sensor_model<1, 1>(l);  // rejects negative or non-finite levels
+             ictl::sensor_model<1, 1>(l);  // rejects negative or non-finite levels
              return l;
            }),
            py::kw_only(), py::arg("q_noise") = 0.0, py::arg("qd_noise") = 0.0,
@@ -40,6 +40,7 @@ on q, qd, x, f_e; encoder resolution of q; force-sensor bias; a delay in periods
       .def_property_readonly("active", &SensorLevels::any);
 
   ictl::python::bind_models(m);
+  ictl::python::bind_arm(m);
   ictl::python::bind_controllers(m);
   ictl::python::bind_impedance_scenarios(m);
   ictl::python::bind_stiffness_scenarios(m);
