@@ -34,24 +34,16 @@ ictl::SensorSettings<double, 6, 3> sensor() {
   return s;
 }
 
-// The run's columns into OUT_DIR/urdf_arm_<name>.csv when a directory is given.
-struct Columns {
-  std::unique_ptr<ictl::CsvWriter> w;
-  ~Columns() {
-    if (w) {
-      w->close();
-    }
-  }
-};
-std::deque<Columns> files;
+// The run's columns into OUT_DIR/urdf_arm_<name>.csv when a directory is given (closed, and so
+// written, at the end of main).
+std::deque<std::unique_ptr<ictl::CsvWriter>> files;
 
 template <class Environment, class Truth>
 auto csv(const std::string& out, const char* name, const Environment& env, const Truth& truth) {
   ictl::CsvWriter* w = nullptr;
   if (!out.empty()) {
-    files.emplace_back();
-    files.back().w = std::make_unique<ictl::CsvWriter>(out + "/urdf_arm_" + name + ".csv");
-    w = files.back().w.get();
+    files.push_back(std::make_unique<ictl::CsvWriter>(out + "/urdf_arm_" + name + ".csv"));
+    w = files.back().get();
   }
   return [w, &env, &truth](const auto& controller, const auto& sig) {
     if (w != nullptr) {
@@ -201,6 +193,9 @@ int main(int argc, char** argv) try {
   check(!track_mj.end.diverged && track_mj.error_tail < 2e-3 &&
             std::abs(track_mj.theta_k_end(0) - tool_true) < 2e-3,
         "MuJoCo alike");
+  for (auto& f : files) {
+    f->close();
+  }
   return ok ? 0 : 1;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "ictl_urdf_arm: %s\n", e.what());

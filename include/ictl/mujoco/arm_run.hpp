@@ -42,7 +42,7 @@ ArmSummary<N> run_arm(const Plant<N, M>& plant, const Truth& truth, const Law& l
     ictl::detail::fail(where, ": MuJoCo's tool point at q0 is ", (x - x_truth).norm(),
                        " m from the model's: the plant and the model describe different arms");
   }
-  const Vector<double, N> T = law.torque_limits();
+  const Vector<double, N>& T = law.torque_limits();
   const Vector<double, N> g0 = truth.gravity(truth.workspace(s.q0)).cwiseMin(T).cwiseMax(-T);
   const RateLimited<Law> limited(law, ictl::detail::effective_rate(s, T), s.period, g0);
   RunSettings rs;

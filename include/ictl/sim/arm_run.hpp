@@ -302,7 +302,7 @@ void run_arm_loop(const Plant& plant, const Law& law, const Environment& environ
                   Observe&& observe) {
   constexpr int N = Law::N;
   s.validate("ictl::run_arm");
-  const Vector<double, N> T = law.torque_limits();
+  const Vector<double, N>& T = law.torque_limits();
   auto go = [&](const auto& controller, auto&& simulate_loop) {
     using Loop = ClosedLoop<Plant, std::decay_t<decltype(controller)>, Environment, Reference>;
     typename Loop::Options lo;
