@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "ictl/core/rotation.hpp"
 #include "ictl/models/chain/chain.hpp"
 #include "ictl/models/chain/paper_robots.hpp"
 #include "ictl/models/check.hpp"
@@ -186,11 +187,50 @@ TEST(Chain, AFixedJointMergesExactly) {
     const auto w1 = one.workspace(q);
     const auto w2 = two.workspace(q);
     worst = std::max({worst, rel(two.position(w2), one.position(w1)),
+                      rel(two.orientation(w2), Eigen::Matrix3d(one.orientation(w1) * R)),
+                      rel(two.angular_jacobian(w2), one.angular_jacobian(w1)),
                       rel(two.inertia(w2), one.inertia(w1)),
                       rel(two.inverse_dynamics(w2, qd, qdd), one.inverse_dynamics(w1, qd, qdd))});
   }
   std::printf("split forearm against the one-body forearm: %.3g\n", worst);
   EXPECT_LT(worst, kRoundOff);
+}
+
+TEST(Chain, TheAngularRowsAreTheToolFramesAngularVelocity) {
+  // ROTRADI (revolute) and the SCARA (a prismatic joint among revolute ones), each with a tool
+  // frame turned arbitrarily: J_omega qd and (dJ_omega/dt) qd against central differences of
+  // R(q) and J_omega(q) along qd; every entry of J_omega within the certified bound 1.
+  const Eigen::Matrix3d Rt =
+      Eigen::AngleAxisd(0.9, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
+  double worst_w = 0, worst_a = 0, largest = 0;
+  for (ictl::ChainDescription d : {ictl::chains::rotradi(), ictl::chains::scara()}) {
+    d.tool_rotation = Rt;
+    const Chain3 c(d);
+    std::mt19937 gen(8);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int k = 0; k < 200; ++k) {
+      const Vec3 q(u(gen), u(gen), 0.1 * u(gen)), qd(u(gen), u(gen), u(gen));
+      const double h = 1e-5;
+      const auto w = c.workspace(q), wp = c.workspace(q + h * qd), wm = c.workspace(q - h * qd);
+      const Vec3 omega_fd =
+          ictl::orientation_error<double>(c.orientation(wp), c.orientation(wm)) / (2 * h);
+      const Vec3 alpha_fd = (c.angular_jacobian(wp) - c.angular_jacobian(wm)) * qd / (2 * h);
+      worst_w = std::max(worst_w, (c.angular_jacobian(w) * qd - omega_fd).norm());
+      worst_a = std::max(worst_a, (c.angular_jacobian_dot_qdot(w, qd) - alpha_fd).norm());
+      largest = std::max(largest, c.angular_jacobian(w).cwiseAbs().maxCoeff());
+      EXPECT_LT((c.orientation(w) - c.workspace(q).R0[2] * Rt).norm(), 1e-15);
+    }
+  }
+  std::printf("angular rows against central differences: omega %.3g, bias %.3g; max |J_w| %.3g\n",
+              worst_w, worst_a, largest);
+  EXPECT_LT(worst_w, 1e-8);
+  EXPECT_LT(worst_a, 1e-8);
+  EXPECT_LE(largest, 1.0 + 1e-15);
+  // A tool frame that is not a rotation is rejected by name.
+  ictl::ChainDescription bad = ictl::chains::rotradi();
+  bad.tool_rotation(0, 0) = 2;
+  EXPECT_NE(ictl_support::rejection([&] { Chain3 c(bad); }).find("tool_rotation"),
+            std::string::npos);
 }
 
 TEST(Chain, TheCertifiedBoundsAreNeverExceeded) {

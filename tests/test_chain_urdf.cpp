@@ -218,10 +218,14 @@ TEST(ChainUrdf, ThePandaEqualsOrocosKdlFromTheSameFile) {
     KDL::Jacobian J(7);
     jac.JntToJac(q, J);
     const auto w = p.workspace(qv);
-    worst = std::max({worst, rel(p.inertia(w), M.data), rel(p.coriolis(w, qdv), cor.data),
-                      rel(p.gravity(w), grav.data), rel(p.inverse_dynamics(w, qdv, qddv), tau.data),
-                      rel(p.position(w), Vec3(F.p.x(), F.p.y(), F.p.z())),
-                      rel(p.jacobian(w), Eigen::Matrix<double, 3, 7>(J.data.topRows<3>()))});
+    worst =
+        std::max({worst, rel(p.inertia(w), M.data), rel(p.coriolis(w, qdv), cor.data),
+                  rel(p.gravity(w), grav.data), rel(p.inverse_dynamics(w, qdv, qddv), tau.data),
+                  rel(p.position(w), Vec3(F.p.x(), F.p.y(), F.p.z())),
+                  rel(p.jacobian(w), Eigen::Matrix<double, 3, 7>(J.data.topRows<3>())),
+                  rel(p.orientation(w),
+                      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(F.M.data)),
+                  rel(p.angular_jacobian(w), Eigen::Matrix<double, 3, 7>(J.data.bottomRows<3>()))});
   }
   std::printf("Panda against KDL: largest relative difference %.3g\n", worst);
   EXPECT_LT(worst, 1e-10);

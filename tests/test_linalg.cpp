@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 
 #include "ictl/core/linalg.hpp"
+#include "ictl/core/rotation.hpp"
 
 namespace {
 
@@ -134,3 +136,47 @@ TEST(Linalg, SingularIndefiniteAndNonFiniteInputsAreReportedNotHidden) {
 }
 
 }  // namespace
+
+// --- The orientation error of the pose tasks (core/rotation.hpp) ----------------------------
+
+namespace {
+
+Eigen::Matrix3d rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).matrix(); }
+
+}  // namespace
+
+TEST(OrientationError, IsTheRotationVectorThatTakesRToRdTheShortWay) {
+  const double deg = M_PI / 180;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+  // 179 degrees about z: e = +179 degrees z; 181 degrees: the short way, -179 degrees z.
+  const Eigen::Vector3d e179 = ictl::orientation_error<double>(rz(179 * deg) * R, R);
+  const Eigen::Vector3d e181 = ictl::orientation_error<double>(rz(181 * deg) * R, R);
+  EXPECT_LT((e179 - 179 * deg * Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_LT((e181 + 179 * deg * Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  // q and -q are the same rotation.
+  const Eigen::Quaterniond q(R), qd(rz(181 * deg) * R);
+  const Eigen::Quaterniond minus_q(-q.w(), -q.x(), -q.y(), -q.z());
+  EXPECT_LT((ictl::orientation_error(qd, minus_q) - e181).norm(), 1e-12);
+  EXPECT_LT((ictl::orientation_error(qd, q) - e181).norm(), 1e-12);
+  // Seeded random pairs: exp([e]x) R = R_d, |e| <= pi; tiny errors without loss of precision.
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 1000; ++k) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(u(gen), u(gen), u(gen)).normalized();
+    const double angle = (k < 100 ? 1e-9 : M_PI) * std::abs(u(gen));
+    const Eigen::Matrix3d Rk = Eigen::Quaterniond::UnitRandom().matrix();
+    const Eigen::Matrix3d Rd = Eigen::AngleAxisd(angle, axis).matrix() * Rk;
+    const Eigen::Vector3d e = ictl::orientation_error<double>(Rd, Rk);
+    EXPECT_LE(e.norm(), M_PI + 1e-12);
+    EXPECT_LT((ictl::rotation_of<double>(e) * Rk - Rd).norm(), 1e-12) << k;
+    if (angle < 3.1) {  // away from pi, the vector itself is unique
+      EXPECT_LT((e - angle * axis).norm(), 1e-12 * std::max(1.0, angle)) << k;
+    }
+  }
+  // Small errors: the first-order error vee(R_d R^T - R R_d^T) / 2 of the peers' controllers.
+  const Eigen::Matrix3d Rd = Eigen::AngleAxisd(1e-4, Eigen::Vector3d(0, 1, 1).normalized()) * R;
+  const Eigen::Matrix3d S = Rd * R.transpose() - R * Rd.transpose();
+  const Eigen::Vector3d vee(S(2, 1) / 2, S(0, 2) / 2, S(1, 0) / 2);
+  EXPECT_LT((ictl::orientation_error<double>(Rd, R) - vee).norm(), 1e-11);
+  EXPECT_FALSE(ictl::orientation_error<double>(Rd * NAN, R).allFinite());
+}

@@ -170,6 +170,7 @@ class ChainModel {
     }
     friction_ = Friction(viscous, coulomb, coulomb);
     tool_ = d.tool.cast<Scalar>();
+    tool_R_ = d.tool_rotation.cast<Scalar>();
     gravity_ = d.gravity.cast<Scalar>();
     for (int r = 0; r < R; ++r) {
       const UncertainTranslation& u = uncertain[r];
@@ -280,6 +281,39 @@ class ChainModel {
 
   TaskVector jacobian_dot_qdot(const Workspace& w, const JointVector& qd) const noexcept {
     return jacobian_dot_qdot_at(w, qd, w.o, w.tool);
+  }
+
+  // --- The tool frame's orientation (the pose tasks; docs/equations.md, "Orientation error") ---
+
+  /// R(q): the tool frame in the base frame (the last joint's frame turned by
+  /// ChainDescription::tool_rotation).
+  Mat3 orientation(const Workspace& w) const noexcept { return w.R0[N - 1] * tool_R_; }
+
+  /// J_omega with omega = J_omega qd, the tool frame's angular velocity in the base frame: z_k for
+  /// a revolute joint, 0 for a prismatic one. Every column is a unit vector or zero, so
+  /// |J_omega,ji| <= 1 and ||J_omega,i^T|| <= 1 at every q: the certified bound of the angular
+  /// rows.
+  Matrix<Scalar, 3, N> angular_jacobian(const Workspace& w) const noexcept {
+    Matrix<Scalar, 3, N> J;
+    for (int k = 0; k < N; ++k) {
+      J.col(k) = prismatic_[k] ? Vec3(Vec3::Zero()) : w.z[k];
+    }
+    return J;
+  }
+
+  /// (dJ_omega/dt) qd = sum_k omega_{k-1} x z_k qd_k over the revolute joints (omega_{k-1} the
+  /// angular velocity of the frame joint k turns in): the tool frame's angular acceleration at
+  /// qdd = 0.
+  Vec3 angular_jacobian_dot_qdot(const Workspace& w, const JointVector& qd) const noexcept {
+    Vec3 omega = Vec3::Zero(), alpha = Vec3::Zero();
+    for (int k = 0; k < N; ++k) {
+      if (!prismatic_[k]) {
+        const Vec3 zq = w.z[k] * qd(k);
+        alpha += omega.cross(zq);
+        omega += zq;
+      }
+    }
+    return alpha;
   }
 
   // --- Kinematics at theta_k (the adaptive law's estimate) -------------------------------------
@@ -743,6 +777,7 @@ class ChainModel {
   Friction friction_;
   JointVector armature_ = JointVector::Zero();
   Vec3 tool_;
+  Mat3 tool_R_;
   Vec3 gravity_;
   TaskMap S_;
   DynParams theta_d_;

@@ -60,6 +60,9 @@ struct ChainDescription {
   std::vector<ChainJoint> joints;  ///< from the base to the tip; fixed joints are merged
   std::vector<ChainBody> bodies;   ///< bodies[k] is moved by joints[k]
   Eigen::Vector3d tool = Eigen::Vector3d::Zero();  ///< tool point in the frame of the last joint
+  /// The tool frame's orientation in the frame of the last joint (the pose task's R(q) = R0_N R_t;
+  /// a URDF tip's frame after fixed joints, identity by default).
+  Eigen::Matrix3d tool_rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< in the base frame [m/s^2]
 };
 
@@ -145,6 +148,7 @@ inline ChainDescription normalize(const ChainDescription& d) {
   if (!d.tool.allFinite() || !d.gravity.allFinite()) {
     detail::fail(where, ": the tool point and gravity must be finite");
   }
+  detail::validate_rotation(where + ": the tool frame (tool_rotation)", d.tool_rotation);
   ChainDescription out;
   out.name = d.name;
   out.gravity = d.gravity;
@@ -196,6 +200,7 @@ inline ChainDescription normalize(const ChainDescription& d) {
     detail::fail(where, ": no moving joint");
   }
   out.tool = R * d.tool + p;
+  out.tool_rotation = R * d.tool_rotation;
   for (std::size_t k = 0; k < out.bodies.size(); ++k) {
     if (!(out.bodies[k].mass > 0)) {
       detail::fail(where, ": body '", out.bodies[k].name, "' of joint '", out.joints[k].name,
@@ -254,7 +259,8 @@ inline ChainDescription with_payload(ChainDescription d, const ChainBody& payloa
   weld.translation = p;
   d.joints.push_back(weld);
   d.bodies.push_back(payload);
-  d.tool = R.transpose() * (d.tool - p);  // the same point, in the payload's frame
+  d.tool = R.transpose() * (d.tool - p);              // the same point, in the payload's frame
+  d.tool_rotation = R.transpose() * d.tool_rotation;  // and the same tool frame
   return d;
 }
 
