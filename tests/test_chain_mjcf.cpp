@@ -8,10 +8,13 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ictl/models/chain/chain.hpp"
 #include "ictl/models/chain/paper_robots.hpp"
 #include "ictl/mujoco/load.hpp"
+#include "ictl/mujoco/plant.hpp"
 #include "support/rejection.hpp"
 #ifdef ICTL_HAVE_URDF
 #include "ictl/urdf/load.hpp"
@@ -184,6 +187,63 @@ TEST(ChainMjcf, TheMjcfAndUrdfPandasAgree) {
   std::printf("MJCF against URDF Panda: %.3g\n", worst);
   EXPECT_LT(worst, 1e-12);
   EXPECT_EQ(a.lower_limits(), b.lower_limits());
+}
+#endif
+
+#ifdef ICTL_HAVE_URDF
+TEST(ChainMjcf, ThePumaMjcfIsItsUrdfWithTheRotors) {
+  // scripts/models/puma560.py writes both files from the same numbers; the MJCF carries the
+  // armature the URDF cannot. The tool frame is a site of link 6 in one, a fixed link in the other.
+  using Puma = ictl::ChainModel<double, 6>;
+  using Vec6 = Puma::JointVector;
+  const auto from_mjcf = ictl::mujoco::load_chain(mjcf("puma560.xml"), "base_link", "tool0");
+  std::vector<std::pair<std::string, double>> rotors;
+  for (const auto& j : from_mjcf.joints) {
+    rotors.emplace_back(j.name, j.armature);
+  }
+  ASSERT_EQ(rotors.size(), 6u);
+  EXPECT_NEAR(rotors[1].second, 2.3248, 1e-4);  // G^2 J_m of joint 2 (the script's docstring)
+  const Puma a(from_mjcf);
+  const Puma b(
+      ictl::with_armature(ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/puma560.urdf",
+                                                 "base_link", "tool0"),
+                          rotors));
+  const auto model = ictl::mujoco::Model::from_file(mjcf("puma560.xml"));
+  const ictl::mujoco::Plant<6, 3> plant(model, "tool0", Eigen::Matrix3d::Identity());
+  std::mt19937 gen(13);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  double worst = 0, worst_mj = 0;
+  for (int n = 0; n < 500; ++n) {
+    Vec6 q, qd, qdd;
+    for (int i = 0; i < 6; ++i) {
+      q(i) = u(gen);
+      qd(i) = u(gen);
+      qdd(i) = u(gen);
+    }
+    const auto wa = a.workspace(q);
+    const auto wb = b.workspace(q);
+    worst = std::max(
+        {worst, rel(a.position(wa), b.position(wb)), rel(a.orientation(wa), b.orientation(wb)),
+         rel(a.jacobian(wa), b.jacobian(wb)), rel(a.angular_jacobian(wa), b.angular_jacobian(wb)),
+         rel(a.inertia(wa), b.inertia(wb)),
+         rel(a.inverse_dynamics(wa, qd, qdd), b.inverse_dynamics(wb, qd, qdd))});
+    plant.set_state(q, qd);
+    Eigen::Matrix<double, 6, 6> M;
+    Vec6 bias;
+    plant.dynamics(M, bias);
+    Vec3 x;
+    Eigen::Matrix<double, 3, 6> J;
+    plant.kinematics(x, J);
+    worst_mj = std::max({worst_mj, rel(a.inertia(wa), M),
+                         rel(Vec6(a.coriolis(wa, qd) + a.gravity(wa)), bias),
+                         rel(a.position(wa), x), rel(a.jacobian(wa), J)});
+  }
+  std::printf("PUMA 560 MJCF against its URDF: %.3g; MuJoCo on the MJCF against the chain: %.3g\n",
+              worst, worst_mj);
+  EXPECT_LT(worst, 1e-8);     // both files round angles and quaternions to 10 digits
+  EXPECT_LT(worst_mj, 1e-8);  // and MuJoCo normalises the quaternions
+  EXPECT_EQ(a.lower_limits(), b.lower_limits());
+  EXPECT_LT(rel(a.friction().viscous(), b.friction().viscous()), 1e-12);
 }
 #endif
 

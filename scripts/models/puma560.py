@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Writes models/urdf/puma560.urdf, the Unimation PUMA 560 from published numbers (no model file is
-copied from anywhere): a 6-joint arm with a spherical wrist, the library's worked example of a
-user's own arm (docs/bring_your_own_robot.md).
+"""Writes models/urdf/puma560.urdf and models/mjcf/puma560.xml, the Unimation PUMA 560 from published
+numbers (no model file is copied from anywhere): a 6-joint arm with a spherical wrist, the library's
+worked example of a user's own arm (docs/bring_your_own_robot.md). Both files describe the same
+arm (tests/test_chain_mjcf.cpp checks it); the MJCF carries the armature, which URDF cannot.
 
 - kinematics (standard DH: d, a, alpha), link masses, centres of mass and inertias about them:
   P. Corke and B. Armstrong-Helouvry, "A search for consensus among model parameters reported for
@@ -14,7 +15,7 @@ user's own arm (docs/bring_your_own_robot.md).
 - viscous friction B G^2 and the rotor inertia G^2 J_m (the armature) at the joint, from the motor
   inertias J_m, gear ratios G and motor-side viscous coefficients B of the same table. URDF has no
   field for the armature: it is listed here (ARMATURE) and set by the worked example through
-  ictl::with_armature. Coulomb friction (0.01-0.4 N m at the motors, up to 27 N m at joint 1) is
+  ictl::with_armature; the MJCF has it as each joint's armature. Coulomb friction (0.01-0.4 N m at the motors, up to 27 N m at joint 1) is
   left out of the file: a plant option of the library (JointFriction), not of the example.
 
 Values the sources leave open, and the choice:
@@ -112,7 +113,49 @@ def write_urdf(path):
     path.write_text("\n".join(lines))
 
 
+def write_mjcf(path):
+    """The same arm as MJCF: body i at joint i's origin in body i-1, its inertia in principal axes
+    (DH frame i: Rot_x(alpha_i) of the link frame), the tool point a site of link 6."""
+    def quat_x(angle):
+        return f"{f(math.cos(angle / 2))} {f(math.sin(angle / 2))} 0 0"
+
+    lines = ['<!-- Unimation PUMA 560: written by scripts/models/puma560.py from published numbers',
+             '     (sources and choices in its docstring); the same arm as models/urdf/puma560.urdf,',
+             '     with the rotor inertias as armature. -->',
+             '<mujoco model="puma560">', '  <compiler angle="radian"/>',
+             '  <option timestep="0.0001" integrator="RK4" gravity="0 0 -9.81"/>', '  <worldbody>',
+             '    <body name="base_link">']
+    indent = "      "
+    for i in range(6):
+        d, a, alpha = DH[i]
+        c = COM[i]
+        ca, sa = math.cos(alpha), math.sin(alpha)
+        com = (a + c[0], ca * c[1] - sa * c[2], d + sa * c[1] + ca * c[2])
+        if i == 0:
+            pos, quat = (0, 0, 0), quat_x(0)
+        else:
+            dp, ap, alp = DH[i - 1]
+            pos, quat = (ap, 0, dp), quat_x(alp)
+        lo, hi = LIMITS_DEG[i]
+        ixx, iyy, izz = INERTIA[i]
+        lines += [f'{indent}<body name="link{i + 1}" pos="{" ".join(f(v) for v in pos)}" quat="{quat}">',
+                  f'{indent}  <joint name="joint{i + 1}" type="hinge" axis="0 0 1" limited="true" '
+                  f'range="{f(math.radians(lo))} {f(math.radians(hi))}" damping="{f(VISCOUS[i])}" '
+                  f'armature="{f(ARMATURE[i])}"/>',
+                  f'{indent}  <inertial pos="{" ".join(f(v) for v in com)}" quat="{quat_x(alpha)}" '
+                  f'mass="{f(MASS[i])}" diaginertia="{f(ixx)} {f(iyy)} {f(izz)}"/>']
+        indent += "  "
+    d6, a6, al6 = DH[5]
+    lines += [f'{indent}<site name="tool0" pos="{f(a6)} 0 {f(d6 + TOOL)}" quat="{quat_x(al6)}"/>']
+    for i in range(6):
+        indent = indent[:-2]
+        lines.append(f"{indent}</body>")
+    lines += ['    </body>', '  </worldbody>', '</mujoco>', '']
+    path.write_text("\n".join(lines))
+
+
 if __name__ == "__main__":
     root = pathlib.Path(__file__).resolve().parents[2]
     write_urdf(root / "models" / "urdf" / "puma560.urdf")
+    write_mjcf(root / "models" / "mjcf" / "puma560.xml")
     print("armature", [round(a, 4) for a in ARMATURE], "viscous", [round(v, 3) for v in VISCOUS])
