@@ -198,6 +198,30 @@ void BM_Panda_Stiffness_Evaluate(benchmark::State& s) {
 }
 BENCHMARK(BM_Panda_Stiffness_Evaluate);
 
+// The same law on the pose (controllers/pose_stiffness.hpp): the position law against T' plus the
+// rotational moment through J_w, on the same states, the orientation 0.2 rad off.
+using PandaPoseStiffness = ictl::SaturatingPoseStiffnessController<Panda, Sat, SatD>;
+void BM_Panda_PoseStiffness_Evaluate(benchmark::State& s) {
+  PandaPoseStiffness::Position::Gains g = panda_stiffness().gains();
+  PandaPoseStiffness::RotationGains rg;
+  rg.R_d = Eigen::AngleAxisd(0.2, Vec3(0, 1, 0)).toRotationMatrix() *
+           panda().orientation(panda().workspace(q7s[0]));
+  rg.K_R = 30;
+  rg.K_W = 2;
+  const PandaPoseStiffness law(panda(), g, {Sat(2.7, 3), Sat(2.7, 3), Sat(2.7, 3)},
+                               {SatD(1), SatD(1), SatD(1)}, rg, Sat(2.7, 3), SatD(1));
+  std::array<PandaPoseStiffness::MeasurementType, kStates> m;
+  std::array<PandaPoseStiffness::Reference, kStates> r;
+  for (int k = 0; k < kStates; ++k) {
+    m[k].q = q7s[k];
+    m[k].qd = 0.2 * qd7s[k];
+    m[k].x = panda().position(panda().workspace(q7s[k]));
+    r[k].x = m[k].x + Vec3(0.01, -0.02, 0.005);
+  }
+  timed(s, [&](int k) { benchmark::DoNotOptimize(law.evaluate(m[k], r[k], {})); });
+}
+BENCHMARK(BM_Panda_PoseStiffness_Evaluate);
+
 // --- Peers on the Panda
 // ---------------------------------------------------------------------------
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ictl/controllers/pose_stiffness.hpp"
 #include "ictl/controllers/rate_limit.hpp"
 #include "ictl/ictl.hpp"
 #include "ictl/models/chain/chain.hpp"
@@ -382,6 +383,203 @@ TEST(RedundantStiffness, TheSampledLoopCheckPredictsChatterAndInstability) {
   EXPECT_EQ(r_unstable, 5);    // a reversal each tick, growing ...
   EXPECT_GT(v_unstable, 0.05);
   EXPECT_GT(u_unstable, 0.5);  // ... until the null-space bound (1 N m) holds it
+}
+
+// --- The pose law (controllers/pose_stiffness.hpp) on the Panda -------------------------------
+
+using PoseLaw = ictl::SaturatingPoseStiffnessController<Panda, Sat, SatD>;
+
+Eigen::Matrix3d random_rotation(std::mt19937& gen) {
+  std::normal_distribution<double> n(0, 1);
+  return Eigen::Quaterniond(n(gen), n(gen), n(gen), n(gen)).normalized().toRotationMatrix();
+}
+
+TEST(PoseStiffness, TheBoundHoldsWithTheRotationalPartAtTenToTheFiveStates) {
+  // Designs of the position part at the torque envelope of T' = T - (M_R + M_W), random
+  // rotational gains and bounds, the null-space term on; states anywhere within the joint limits,
+  // errors up to 0.5 m and any orientation, speeds up to 3 rad/s per joint.
+  std::mt19937 gen(21);
+  std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
+  const Vec7 T = ictl::chains::panda_torque_limits();
+  double worst = 0;
+  int states = 0;
+  for (int d = 0; d < 20; ++d) {
+    const double MR = 0.5 + 4 * unit(gen), MW = 0.2 + 2 * unit(gen);
+    PoseLaw::Position::Gains g;
+    g.K_P = Vec3::Constant(500 + 3000 * unit(gen));
+    g.K_D = Vec3::Constant(10 + 200 * unit(gen));
+    g.T = T;
+    g.form = d % 2 ? ictl::StiffnessForm::spd : ictl::StiffnessForm::sp_sd;
+    g.null_damping = 2;
+    g.null_bound = 1;
+    const auto env = ictl::stiffness_envelope<double, 7, 3>(
+        T - Vec7::Constant(MR + MW), panda().gravity_bound(), panda().jacobian_bound(), g.form,
+        Vec3::Ones(), Vec3::Constant(0.3), 0.01, g.null_bound);
+    const Vec3 MD = g.form == ictl::StiffnessForm::sp_sd ? env.M_D : Vec3::Constant(3.0);
+    PoseLaw::RotationGains r;
+    r.R_d = random_rotation(gen);
+    r.K_R = 1 + 200 * unit(gen);
+    r.K_W = 0.1 + 20 * unit(gen);
+    const PoseLaw law(panda(), g, sp(env.M_P), sd(MD), r, Sat(0.9 * MR, MR), SatD(MW));
+    for (int k = 0; k < 5000; ++k, ++states) {
+      ictl::Measurement<double, 7, 3> m;
+      for (int i = 0; i < 7; ++i) {
+        const double lo = panda().lower_limits()(i), hi = panda().upper_limits()(i);
+        m.q(i) = lo + (hi - lo) * unit(gen);
+        m.qd(i) = 3 * sym(gen);
+      }
+      m.x = panda().position(panda().workspace(m.q));
+      ictl::TaskReference<double, 3> ref;
+      ref.x = m.x + 0.5 * Vec3(sym(gen), sym(gen), sym(gen));
+      const auto out = law.evaluate(m, ref, {});
+      ASSERT_EQ(out.status, ictl::ControlStatus::ok);
+      ASSERT_LE(out.m_R.norm(), MR + MW + 1e-12);
+      worst = std::max(worst, out.u.cwiseAbs().cwiseQuotient(T).maxCoeff());
+    }
+  }
+  std::printf("pose law at %d states: largest |u_i| / T_i = %.4f\n", states, worst);
+  EXPECT_LT(worst, 1.0);  // strictly: the final clip to T_i never acted
+}
+
+TEST(PoseStiffness, WithoutTheRotationalGainsItIsThePositionLaw) {
+  Law::Gains g;
+  g.K_P = Vec3(1000, 1500, 2000);
+  g.K_D = Vec3(60, 70, 80);
+  g.T = ictl::chains::panda_torque_limits();
+  g.null_damping = 2;
+  g.null_bound = 1;
+  const Law position(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)));
+  PoseLaw::RotationGains r;
+  r.R_d.setIdentity();
+  r.K_R = 0;
+  r.K_W = 0;
+  const PoseLaw pose(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(1.8, 2.0), SatD(1.0));
+  std::mt19937 gen(22);
+  std::uniform_real_distribution<double> sym(-1, 1);
+  double worst = 0;
+  for (int k = 0; k < 1000; ++k) {
+    ictl::Measurement<double, 7, 3> m;
+    for (int i = 0; i < 7; ++i) {
+      m.q(i) = 1.5 * sym(gen);
+      m.qd(i) = 2 * sym(gen);
+    }
+    m.x = panda().position(panda().workspace(m.q));
+    ictl::TaskReference<double, 3> ref;
+    ref.x = m.x + 0.2 * Vec3(sym(gen), sym(gen), sym(gen));
+    worst =
+        std::max(worst, (pose.compute(m, ref) - position.compute(m, ref)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(worst, 1e-12);
+}
+
+// From a large error (0.29 m and 120 degrees) in free space: V of (29) plus U_R never increases
+// between samples over 10 s of RK4, and the arm reaches x_d and R_d; with the rotational damping's
+// sign flipped (a mutant of the law) V rises.
+constexpr double kPoseKW = 2.0, kPoseMW = 1.0;
+
+struct FlippedDamping : PoseLaw {
+  using PoseLaw::PoseLaw;
+  // The law with +sigma_W(k_W |w|) w/|w| in place of -: twice the damping part added back.
+  Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
+    Output out = PoseLaw::evaluate(m, ref, s);
+    const auto ws = panda().workspace(m.q);
+    const Eigen::Matrix<double, 3, 7> Jw = panda().angular_jacobian(ws);
+    const Vec3 w = Jw * m.qd;
+    if (w.norm() > 0) {
+      out.u += 2 * Jw.transpose() * (SatD(kPoseMW)(kPoseKW * w.norm()) / w.norm() * w);
+    }
+    return out;
+  }
+};
+
+struct PoseRun {
+  double rise = 0, V0 = 0, angle_end = 0, error_end = 0;
+};
+
+template <class L>
+PoseRun pose_run() {
+  Law::Gains g;
+  g.K_P = Vec3(800, 800, 800);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = ictl::chains::panda_torque_limits();
+  g.null_damping = 5;
+  g.null_bound = 1;
+  Vec7 q0;
+  q0 << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
+  const auto w0 = panda().workspace(q0);
+  PoseLaw::RotationGains r;
+  r.R_d = Eigen::AngleAxisd(2 * M_PI / 3, Vec3(1, 1, 0).normalized()).toRotationMatrix() *
+          panda().orientation(w0);
+  r.K_R = 20;
+  r.K_W = kPoseKW;
+  const L law(panda(), g, sp(Vec3(4, 4, 4)), sd(Vec3(2, 2, 2)), r, Sat(2.7, 3.0), SatD(kPoseMW));
+  const Vec3 target = panda().position(w0) + Vec3(0.2, -0.15, 0.15);
+  using Loop = ictl::ClosedLoop<Panda, L, ictl::FreeSpace<double, 3>, ictl::SetPoint<double, 3>>;
+  const Loop loop(panda(), law, {}, ictl::SetPoint<double, 3>(target));
+  ictl::SimulationSettings set;
+  set.duration = 10.0;
+  set.step = 2e-4;
+  PoseRun res;
+  double prev = NAN;
+  const ictl::FreeSpace<double, 3> free;
+  ictl::simulate(loop, loop.initial_state(q0, Vec7::Zero()), set,
+                 [&](double t, const typename Loop::State& X) {
+                   const auto sig = loop.signals(t, X);
+                   const double V = law.lyapunov(sig.measurement, sig.reference, sig.output, free);
+                   if (std::isnan(prev)) {
+                     res.V0 = V;
+                   } else {
+                     res.rise = std::max(res.rise, V - prev);
+                   }
+                   prev = V;
+                   res.angle_end = sig.output.e_R.norm();
+                   res.error_end = sig.output.xbar.norm();
+                 });
+  return res;
+}
+
+TEST(PoseStiffness, VNeverIncreasesFromLargeErrorsAndTheArmReachesThePose) {
+  const PoseRun run = pose_run<PoseLaw>();
+  std::printf(
+      "pose law from 0.29 m and 120 degrees: V0 = %.4g J, largest rise of V %.3g J; at 10 s "
+      "|e| = %.3g rad, |x - x_d| = %.3g m\n",
+      run.V0, run.rise, run.angle_end, run.error_end);
+  EXPECT_LT(run.rise, 1e-7 * run.V0);
+  EXPECT_LT(run.angle_end, 1e-3);
+  EXPECT_LT(run.error_end, 1e-3);
+  const PoseRun flipped = pose_run<FlippedDamping>();
+  std::printf("with the rotational damping's sign flipped: largest rise of V %.3g J\n",
+              flipped.rise);
+  EXPECT_GT(flipped.rise, 1e-4 * run.V0);  // measured 6.1e-3 J against 0 for the law
+}
+
+TEST(PoseStiffness, TheRotationalPartIsValidated) {
+  Law::Gains g;
+  g.K_P = Vec3(1000, 1000, 1000);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = ictl::chains::panda_torque_limits();
+  auto make = [&](const PoseLaw::RotationGains& r, double MR) {
+    return ictl_support::rejection([&] {
+      PoseLaw law(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(0.9 * MR, MR),
+                  SatD(1.0));
+    });
+  };
+  PoseLaw::RotationGains r;
+  r.K_R = 10;
+  r.K_W = 1;
+  EXPECT_NE(make(r, 2.0).find("R_d"), std::string::npos);  // left unset
+  r.R_d.setIdentity();
+  r.R_d(0, 1) = 0.1;
+  EXPECT_NE(make(r, 2.0).find("R_d"), std::string::npos);  // not a rotation
+  r.R_d.setIdentity();
+  r.K_R = -1;
+  EXPECT_NE(make(r, 2.0).find("K_R"), std::string::npos);
+  r.K_R = 10;
+  r.K_W = NAN;
+  EXPECT_NE(make(r, 2.0).find("K_W"), std::string::npos);
+  r.K_W = 1;
+  EXPECT_NE(make(r, 12.0).find("must exceed the rotational bound"), std::string::npos);  // T_7 = 12
+  EXPECT_EQ(make(r, 2.0), "accepted");
 }
 
 TEST(PandaFriction, ReproducesThePublishedValues) {

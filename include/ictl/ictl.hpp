@@ -20,6 +20,7 @@
 
 #include "ictl/controllers/adaptive_impedance.hpp"
 #include "ictl/controllers/fixed_period.hpp"
+#include "ictl/controllers/pose_stiffness.hpp"
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/controllers/rate_limit.hpp"
 #include "ictl/controllers/sampled_loop.hpp"

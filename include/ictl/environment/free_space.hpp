@@ -15,6 +15,10 @@ struct FreeSpace {
   }
   /// Elastic energy stored in the contact.
   Scalar potential(const TaskVector& /*x*/) const { return Scalar(0); }
+  /// d f_e / dx (the stiffness law's equilibrium and V take it): zero.
+  Matrix<Scalar, M, M> force_gradient(const TaskVector& /*x*/) const {
+    return Matrix<Scalar, M, M>::Zero();
+  }
 };
 
 }  // namespace ictl

@@ -1,0 +1,202 @@
+// [SS]'s saturating stiffness law on the pose of the tool (beyond the paper): the position part is
+// the law of saturating_stiffness.hpp, unchanged, and a rotational part in its spirit holds the
+// tool frame at an orientation R_d with a saturating rotational stiffness and damping,
+//
+//   u = u_SS(q, qd, x_d; T') + J_w^T(q) m,
+//   m = sigma_R(k_R |e|) e / |e| - sigma_W(k_W |w|) w / |w|,   e = e(R_d, R(q)),   w = J_w(q) qd,
+//
+// with e the orientation error of core/rotation.hpp (R_d = exp([e]x) R, |e| <= pi), J_w the
+// angular rows (w the tool frame's angular velocity, base frame) and sigma_R, sigma_W strictly
+// increasing saturations of bounds M_R, M_W [N m] acting on the norms. Entry i of J_w^T m is
+// z_i . m, so |(J_w^T m)_i| <= |m| <= M_R + M_W on a revolute joint and 0 on a prismatic one: the
+// position part is designed ((19), (22)/(24), the null-space bound) against T'_i = T_i - (M_R +
+// M_W) on each revolute joint, and then |u_i| < T_i for every state, as (16).
+//
+// Stability (x_d and R_d set points): V = V (29) + U_R(|e|), U_R(a) = int_0^a sigma_R(k_R r) dr.
+// With dR/dt = [w]x R and R_d constant, d|e|/dt = -(e / |e|) . w, so the power w . sigma_R e/|e| of
+// the rotational stiffness cancels dU_R/dt, and dV/dt is (29)'s minus sigma_W(k_W |w|) |w| <= 0
+// (docs/theory.md, "The pose"). At |e| = pi the short way is ambiguous; U_R is at its maximum
+// there and V still does not increase.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "ictl/controllers/saturating_stiffness.hpp"
+#include "ictl/core/rotation.hpp"
+#include "ictl/models/chain/description.hpp"  // detail::validate_rotation
+
+namespace ictl {
+
+/// The pose law for a model with, beside the position law's members, orientation(ws),
+/// angular_jacobian(ws) and prismatic(i) (ictl::ChainModel).
+template <class Model, class SatP = LinearTanhSaturation<typename Model::Scalar>,
+          class SatD = HardSaturation<typename Model::Scalar>>
+class SaturatingPoseStiffnessController {
+ public:
+  using Position = SaturatingStiffnessController<Model, SatP, SatD>;
+  using Scalar = typename Model::Scalar;
+  static constexpr int N = Position::N;
+  static constexpr int M = Position::M;
+  static constexpr int kStateSize = 0;
+  using JointVector = typename Position::JointVector;
+  using TaskVector = typename Position::TaskVector;
+  using State = typename Position::State;
+  using MeasurementType = typename Position::MeasurementType;
+  using Reference = typename Position::Reference;
+  using Vec3 = Vector<Scalar, 3>;
+  using Mat3 = Matrix<Scalar, 3, 3>;
+
+  /// The rotational part. R_d has no default (left unset, it is rejected); with k_R = k_W = 0 the
+  /// moment is zero and the command is the position law's.
+  struct RotationGains {
+    Mat3 R_d = Mat3::Constant(detail::unset<Scalar>());  ///< the orientation held (base frame)
+    Scalar K_R = detail::unset<Scalar>();                ///< k_R >= 0 [N m/rad]
+    Scalar K_W = detail::unset<Scalar>();                ///< k_W >= 0 [N m s/rad]
+  };
+
+  struct Output : Position::Output {
+    Vec3 e_R = Vec3::Zero();  ///< the orientation error e (rotation vector, base frame) [rad]
+    Vec3 m_R = Vec3::Zero();  ///< the moment m of the rotational part [N m]
+  };
+
+  /// \param gains    the position law's gains with the limits T_i of the whole command
+  /// \param s_R, s_W the rotational saturations (bounds M_R, M_W on |m|'s two parts)
+  /// \throws std::invalid_argument for an unset or invalid R_d, k_R or k_W, T_i <= M_R + M_W on a
+  ///         revolute joint, or a position design that fails against T' (the message says which)
+  SaturatingPoseStiffnessController(const Model& model, const typename Position::Gains& gains,
+                                    const std::array<SatP, M>& s_P, const std::array<SatD, M>& s_D,
+                                    const RotationGains& rotation, const SatP& s_R, const SatD& s_W)
+      : position_(model, reduced(model, gains, s_R, s_W), s_P, s_D),
+        T_(gains.T),
+        rot_(rotation),
+        s_R_(s_R),
+        s_W_(s_W) {
+    constexpr const char* where = "ictl::SaturatingPoseStiffnessController";
+    detail::validate_rotation(std::string(where) + ": R_d (the orientation held)", rotation.R_d);
+    detail::require_non_negative(where, "K_R", rotation.K_R);
+    detail::require_non_negative(where, "K_W", rotation.K_W);
+    detail::require_finite(where, "K_R", rotation.K_R);
+    detail::require_finite(where, "K_W", rotation.K_W);
+    const Scalar w_max = std::sqrt(Scalar(N)) * gains.bounds.qd;  // |J_w qd| <= sqrt(n) |qd|_inf
+    if (!std::isfinite(rotation.K_R * Scalar(M_PI) + rotation.K_W * w_max)) {
+      detail::fail(where, ": K_R = ", rotation.K_R, " and K_W = ", rotation.K_W,
+                   " overflow at the largest valid reading: lower them or bounds.qd");
+    }
+  }
+
+  const Model& model() const { return position_.model(); }
+  /// The position law inside, designed against T'.
+  const Position& position() const { return position_; }
+  const RotationGains& rotation() const { return rot_; }
+  /// M_R + M_W: the largest |m|, budgeted on every revolute joint.
+  Scalar rotational_bound() const { return s_R_.bound() + s_W_.bound(); }
+  /// The limits |u_i| <= T_i every command keeps.
+  const JointVector& torque_limits() const { return T_; }
+  /// The position part's design, against T'_i = T_i - (M_R + M_W) on the revolute joints.
+  const SaturationDesign<Scalar, N>& design() const { return position_.design(); }
+  State initial_state(const MeasurementType& m) const { return position_.initial_state(m); }
+
+  /// The law. Never throws, never allocates; the command is finite and |u_i| <= T_i whatever the
+  /// inputs. A reading the position law refuses gives its safe command (within T').
+  Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
+    Output out;
+    static_cast<typename Position::Output&>(out) = position_.evaluate(m, ref, s);
+    if (out.status != ControlStatus::ok) {
+      return out;
+    }
+    const auto& model = position_.model();
+    const typename Model::Workspace ws = model.workspace(m.q);
+    const Matrix<Scalar, 3, N> Jw = model.angular_jacobian(ws);
+    out.e_R = orientation_error<Scalar>(rot_.R_d, model.orientation(ws));
+    const Vec3 w = Jw * m.qd;
+    out.m_R = moment(out.e_R, w);
+    const JointVector u = out.u + Jw.transpose() * out.m_R;
+    if (!detail::all_of(detail::all_finite(out.m_R), detail::all_finite(u))) {
+      const JointVector g = model.gravity(ws);
+      out.u = detail::all_finite(g) ? clip(g) : JointVector::Zero();
+      out.status = ControlStatus::non_finite;
+      return out;
+    }
+    out.u = clip(u);
+    return out;
+  }
+
+  JointVector compute(const MeasurementType& m, const Reference& ref) const noexcept {
+    return evaluate(m, ref, State()).u;
+  }
+
+  /// V of (29) plus U_R(|e|) = int_0^|e| sigma_R(k_R r) dr, against the contact model used.
+  template <class Environment>
+  Scalar lyapunov(const MeasurementType& m, const Reference& ref, const Output& out,
+                  const Environment& env) const {
+    const Scalar a = out.e_R.norm();
+    const Scalar U_R = rot_.K_R > 0 ? s_R_.integral(rot_.K_R * a) / rot_.K_R : Scalar(0);
+    return position_.lyapunov(m, ref, out, env) + U_R;
+  }
+  /// The position part's equilibrium (26) against an environment (a point contact exerts no
+  /// moment: the rotational part rests at e = 0).
+  template <class Environment>
+  TaskVector equilibrium(const Environment& env, const TaskVector& x_d) const {
+    return position_.equilibrium(env, x_d);
+  }
+  TaskVector proportional_action(const TaskVector& xbar) const {
+    return position_.proportional_action(xbar);
+  }
+  StaticAccuracy<Scalar, M> static_accuracy(const JointVector& q) const {
+    return position_.static_accuracy(q);
+  }
+  /// The position part's sampled-loop check (K_D, the null-space damping); the rotational
+  /// damping k_W is not in it yet.
+  SampledLoopReport<Scalar, N> sampled_loop() const { return position_.sampled_loop(); }
+
+  template <class Row>
+  void record(const Output& out, const State& s, Row& row) const {
+    position_.record(out, s, row);
+    row.add("eR", out.e_R);
+    row.add("mR", out.m_R);
+  }
+
+ private:
+  // m = sigma_R(k_R |e|) e/|e| - sigma_W(k_W |w|) w/|w|: |m| <= M_R + M_W.
+  Vec3 moment(const Vec3& e, const Vec3& w) const noexcept {
+    Vec3 m = Vec3::Zero();
+    const Scalar a = e.norm(), b = w.norm();
+    if (a > Scalar(0)) {
+      m += (s_R_(rot_.K_R * a) / a) * e;
+    }
+    if (b > Scalar(0)) {
+      m -= (s_W_(rot_.K_W * b) / b) * w;
+    }
+    return m;
+  }
+
+  JointVector clip(const JointVector& u) const noexcept { return u.cwiseMax(-T_).cwiseMin(T_); }
+
+  // The position law's gains with T'_i = T_i - (M_R + M_W) on each revolute joint.
+  static typename Position::Gains reduced(const Model& model, typename Position::Gains g,
+                                          const SatP& s_R, const SatD& s_W) {
+    const Scalar b = s_R.bound() + s_W.bound();
+    for (int i = 0; i < N; ++i) {
+      if (!model.prismatic(i) && !std::isnan(g.T(i))) {  // an unset T_i: the position law says so
+        if (!(g.T(i) > b)) {
+          detail::fail("ictl::SaturatingPoseStiffnessController: T_", i + 1, " = ", g.T(i),
+                       " must exceed the rotational bound M_R + M_W = ", b);
+        }
+        g.T(i) -= b;
+      }
+    }
+    return g;
+  }
+
+  Position position_;
+  JointVector T_;
+  RotationGains rot_;
+  SatP s_R_;
+  SatD s_W_;
+};
+
+}  // namespace ictl
