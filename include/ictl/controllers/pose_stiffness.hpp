@@ -63,8 +63,13 @@ class SaturatingPoseStiffnessController {
     Vec3 m_R = Vec3::Zero();  ///< the moment m of the rotational part [N m]
   };
 
+  /// \param model    the arm (the law keeps a copy)
   /// \param gains    the position law's gains with the limits T_i of the whole command
-  /// \param s_R, s_W the rotational saturations (bounds M_R, M_W on |m|'s two parts)
+  /// \param s_P      the position law's proportional saturations
+  /// \param s_D      the position law's damping saturations
+  /// \param rotation R_d, k_R, k_W
+  /// \param s_R      the rotational stiffness's saturation (bound M_R on its moment's norm)
+  /// \param s_W      the rotational damping's saturation (bound M_W)
   /// \throws std::invalid_argument for an unset or invalid R_d, k_R or k_W, T_i <= M_R + M_W on a
   ///         revolute joint, or a position design that fails against T' (the message says which)
   SaturatingPoseStiffnessController(const Model& model, const typename Position::Gains& gains,
@@ -103,13 +108,13 @@ class SaturatingPoseStiffnessController {
   /// The law. Never throws, never allocates; the command is finite and |u_i| <= T_i whatever the
   /// inputs. A reading the position law refuses gives its safe command (within T').
   Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
+    const auto& model = position_.model();
+    const typename Model::Workspace ws = model.workspace(m.q);  // shared with the position law
     Output out;
-    static_cast<typename Position::Output&>(out) = position_.evaluate(m, ref, s);
+    static_cast<typename Position::Output&>(out) = position_.evaluate(m, ref, s, ws);
     if (out.status != ControlStatus::ok) {
       return out;
     }
-    const auto& model = position_.model();
-    const typename Model::Workspace ws = model.workspace(m.q);
     const Matrix<Scalar, 3, N> Jw = model.angular_jacobian(ws);
     out.e_R = orientation_error<Scalar>(rot_.R_d, model.orientation(ws));
     const Vec3 w = Jw * m.qd;

@@ -240,16 +240,37 @@ class SaturatingStiffnessController {
   /// inputs: by the design's bound when it holds, and by clipping to T_i otherwise (Remark 2).
   Output evaluate(const MeasurementType& m, const Reference& ref,
                   const State& /*s*/) const noexcept {
-    const MeasurementBounds<Scalar>& b = gains_.bounds;
-    const bool q_valid = detail::within(m.q, b.q);
-    const bool readings_valid =
-        detail::all_of(detail::within(m.qd, b.qd), detail::within(m.x, b.x),
-                       detail::within(ref.x, b.x), within_bounds_range(m.q));
-    if (!detail::all_of(q_valid, readings_valid)) {
+    bool q_valid = false;
+    if (!readings_valid(m, ref, q_valid)) {
       return safe_command(m, q_valid);
     }
+    return evaluate_valid(m, ref, model_.workspace(m.q));
+  }
+
+  /// evaluate() at the workspace of m.q the caller has already computed (ws =
+  /// model().workspace(m.q)): a law built on this one (the pose law) shares it.
+  Output evaluate(const MeasurementType& m, const Reference& ref, const State& /*s*/,
+                  const typename Model::Workspace& ws) const noexcept {
+    bool q_valid = false;
+    if (!readings_valid(m, ref, q_valid)) {
+      return safe_command(m, q_valid);
+    }
+    return evaluate_valid(m, ref, ws);
+  }
+
+ private:
+  bool readings_valid(const MeasurementType& m, const Reference& ref,
+                      bool& q_valid) const noexcept {
+    const MeasurementBounds<Scalar>& b = gains_.bounds;
+    q_valid = detail::within(m.q, b.q);
+    const bool others = detail::all_of(detail::within(m.qd, b.qd), detail::within(m.x, b.x),
+                                       detail::within(ref.x, b.x), within_bounds_range(m.q));
+    return detail::all_of(q_valid, others);
+  }
+
+  Output evaluate_valid(const MeasurementType& m, const Reference& ref,
+                        const typename Model::Workspace& ws) const noexcept {
     Output out;
-    const typename Model::Workspace ws = model_.workspace(m.q);
     const Matrix<Scalar, M, N> J = model_.jacobian(ws);
     const TaskVector xd = J * m.qd;
     out.xbar = m.x - ref.x;
@@ -280,6 +301,7 @@ class SaturatingStiffnessController {
     return out;
   }
 
+ public:
   JointVector compute(const MeasurementType& m, const Reference& ref) const noexcept {
     return evaluate(m, ref, State()).u;
   }
