@@ -204,8 +204,8 @@ using PandaPoseStiffness = ictl::SaturatingPoseStiffnessController<Panda, Sat, S
 void BM_Panda_PoseStiffness_Evaluate(benchmark::State& s) {
   PandaPoseStiffness::Position::Gains g = panda_stiffness().gains();
   PandaPoseStiffness::RotationGains rg;
-  rg.R_d = Eigen::AngleAxisd(0.2, Vec3(0, 1, 0)).toRotationMatrix() *
-           panda().orientation(panda().workspace(q7s[0]));
+  const Eigen::Quaterniond q_d(Eigen::AngleAxisd(0.2, Vec3(0, 1, 0)).toRotationMatrix() *
+                               panda().orientation(panda().workspace(q7s[0])));
   rg.K_R = 30;
   rg.K_W = 2;
   const PandaPoseStiffness law(panda(), g, {Sat(2.7, 3), Sat(2.7, 3), Sat(2.7, 3)},
@@ -217,10 +217,68 @@ void BM_Panda_PoseStiffness_Evaluate(benchmark::State& s) {
     m[k].qd = 0.2 * qd7s[k];
     m[k].x = panda().position(panda().workspace(q7s[k]));
     r[k].x = m[k].x + Vec3(0.01, -0.02, 0.005);
+    r[k].q_d = q_d;
   }
   timed(s, [&](int k) { benchmark::DoNotOptimize(law.evaluate(m[k], r[k], {})); });
 }
 BENCHMARK(BM_Panda_PoseStiffness_Evaluate);
+
+// The adaptive law's whole evaluation on the Panda (the tool offset and the 70 inertial parameters
+// adapted, qdd filtered, the posture term on): on the position (m = 3) and on the pose (m = 6),
+// the same states, 1 cm and 0.2 rad off, 5 N on the tool.
+template <class Law>
+void adaptive_on_the_panda(benchmark::State& s) {
+  const PandaK& p = panda_tool();
+  typename Law::Gains g;
+  g.M_d.setConstant(2);
+  g.B_d.setConstant(50);
+  g.K_d.setConstant(150);
+  g.K_D.setConstant(400);
+  g.Gamma_d.setConstant(0.05);
+  g.Gamma_k.setConstant(1);
+  g.Lambda_k.setConstant(50);
+  g.lambda = 10;
+  g.lambda_a = 1.0 / 60;
+  typename Law::Options o = Law::Options::unclipped();
+  o.posture = q7s[0];
+  o.posture_stiffness.setConstant(20);
+  o.posture_damping.setConstant(5);
+  if constexpr (Law::K > 0) {
+    g.rotation.M_d = 0.2;
+    g.rotation.B_d = 3;
+    g.rotation.K_d = 10;
+    g.rotation.K_P = 5;
+    g.rotation.K_D = 2;
+  }
+  const Law law(p, ictl::PdPotential<double, 3>(Vec3::Constant(3000)), g,
+                PandaK::DynParams(0.9 * p.dynamic_parameters()),
+                PandaK::KinParams(p.kinematic_parameters() + Vec3(0.01, -0.01, 0.02)), o);
+  std::array<typename Law::MeasurementType, kStates> m;
+  std::array<typename Law::Reference, kStates> r;
+  std::array<typename Law::State, kStates> st;
+  for (int k = 0; k < kStates; ++k) {
+    m[k].q = q7s[k];
+    m[k].qd = 0.2 * qd7s[k];
+    const auto w = p.workspace(q7s[k]);
+    m[k].x = p.position(w);
+    m[k].fe = Vec3(0, 0, 5);
+    r[k].x = m[k].x + Vec3(0.01, -0.02, 0.005);
+    if constexpr (Law::K > 0) {
+      r[k].q_d = Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Vec3(0, 1, 0)).toRotationMatrix() *
+                                    p.orientation(w));
+    }
+    st[k] = law.initial_state(m[k]);
+  }
+  timed(s, [&](int k) { benchmark::DoNotOptimize(law.evaluate(m[k], r[k], st[k])); });
+}
+void BM_Panda_AdaptiveImpedance_Evaluate(benchmark::State& s) {
+  adaptive_on_the_panda<ictl::AdaptiveImpedanceController<PandaK>>(s);
+}
+void BM_Panda_PoseImpedance_Evaluate(benchmark::State& s) {
+  adaptive_on_the_panda<ictl::AdaptivePoseImpedanceController<PandaK>>(s);
+}
+BENCHMARK(BM_Panda_AdaptiveImpedance_Evaluate);
+BENCHMARK(BM_Panda_PoseImpedance_Evaluate);
 
 // --- Peers on the Panda
 // ---------------------------------------------------------------------------

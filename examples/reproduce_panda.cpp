@@ -1,7 +1,9 @@
 // Runs the Franka Panda scenarios (include/ictl/scenarios/panda.hpp) and writes
 // <out>/<scenario>.csv (continuous formulation), <scenario>_1khz.csv (a 1 kHz loop, zero-order
 // hold, the 1000 N m/s torque-rate limit) and, with MuJoCo, <scenario>_mujoco.csv (the same 1 kHz
-// loop on MuJoCo, models/mjcf/panda_tool.xml), then prints a summary of each run. No control math
+// loop on MuJoCo, models/mjcf/panda_tool.xml), then prints a summary of each run. A pose scenario
+// (`_pose`) runs the pose law and, beside it, the position law on the same scene
+// (<scenario>_position_law.csv, continuous), for the tool's tilt side by side. No control math
 // lives here.
 //
 //   ictl_reproduce_panda [--out DIR] [--urdf DIR] [--mjcf DIR] [all | SCENARIO...]
@@ -102,33 +104,55 @@ std::string csv_path(const Paths& p, const std::string& name, Runner r) {
 }
 
 void run_stiffness(const sc::PandaStiffnessScenario& s, const sc::PandaModels& models, Runner r,
-                   const Paths& paths) {
+                   const Paths& paths, const std::string& name) {
   const sc::PandaStiffnessSetup setup = sc::PandaStiffnessSetup::make(s, models);
-  const std::string path = csv_path(paths, s.name, r);
+  const std::string path = csv_path(paths, name, r);
   ictl::CsvWriter csv(path);
   const auto& table = setup.table;
   const Vec7 T = ictl::chains::panda_torque_limits();
+  const auto sink = [&](const auto& ctrl, const auto& sig) {
+    auto& row = csv.begin_row();
+    ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau, ctrl,
+                         sig.controller_state);
+    ictl::add_stiffness_columns(row, sc::law_of(ctrl), table, sig.measurement, sig.reference,
+                                sig.output, T);
+    ictl::add_pose_columns(row, setup.plant, sig.measurement, sig.reference);
+    csv.end_row();
+  };
   const auto sum = sc::summarize_panda<sc::PandaStiffnessSummary>(
       s, setup,
       [&](auto&& observe) {
-        run(r, setup.plant, setup.law, table, setup.path, s.q0, s.duration, paths, observe);
+        if (s.pose) {
+          run(r, setup.plant, *setup.pose_law, table, *setup.pose_path, s.q0, s.duration, paths,
+              observe);
+        } else {
+          run(r, setup.plant, setup.law, table, setup.path, s.q0, s.duration, paths, observe);
+        }
       },
-      [&](const auto& ctrl, const auto& sig) {
-        auto& row = csv.begin_row();
-        ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau, ctrl,
-                             sig.controller_state);
-        ictl::add_stiffness_columns(row, sc::law_of(ctrl), table, sig.measurement, sig.reference,
-                                    sig.output, T);
-        csv.end_row();
-      });
+      sink);
   check_end(sum.end);
   csv.close();
-  std::printf("%s%s: %.1f s, %s\n", s.name.c_str(), suffix(r), s.duration, describe(r));
+  std::printf("%s%s: %.1f s, %s\n", name.c_str(), suffix(r), s.duration, describe(r));
+  if (s.pose) {
+    std::printf(
+        "  the pose law: the tool held perpendicular to the table (k_R = %.3g N m/rad, M_R = %.3g, "
+        "M_W = %.3g N m), the position part designed against T - %.3g N m; friction at the tip "
+        "mu = %.2g, %.3g N s/m\n",
+        s.K_R, s.M_R, s.M_W, s.M_R + s.M_W, s.friction.mu, s.friction.viscous);
+  } else if (s.friction.any()) {
+    std::printf(
+        "  the position law on the pose scene (friction at the tip mu = %.2g, %.3g N s/m)\n",
+        s.friction.mu, s.friction.viscous);
+  }
+  std::printf("  the tool's tilt from perpendicular: up to %.3g deg, %.3g deg at the end\n",
+              sum.tilt_max * 180 / M_PI, sum.tilt_end * 180 / M_PI);
   std::printf(
       "  plant: the Panda holding a tool (panda_tool.urdf), tool point %.4g m along link 7's "
       "z, %.4g kg on link 7 in all, Gaz et al. friction; the law knows this model\n",
       setup.plant.kinematic_parameters()(0), setup.plant.dynamic_parameters()(60));
-  std::printf("  envelope (22): %s\n", setup.envelope.report().c_str());
+  std::printf("  envelope (22)%s: %s\n",
+              s.pose ? " of the position part, against T - (M_R + M_W)" : "",
+              (s.pose ? *setup.pose_envelope : setup.envelope).report().c_str());
   print_torque(sum.torque);
   std::printf(
       "  at t = %.3g s: |f_e| = %.4g N; at t = %.3g s (|qd| = %.2g%s): |f_e| = %.4g N, "
@@ -208,7 +232,8 @@ int main(int argc, char** argv) try {
       (a == "--out" ? paths.out : a == "--urdf" ? paths.urdf : paths.mjcf) = argv[++i];
     } else if (a == "-h" || a == "--help") {
       std::cout << "usage: ictl_reproduce_panda [--out DIR] [--urdf DIR] [--mjcf DIR] [all | "
-                   "panda_stiffness_press | panda_stiffness_slide | panda_impedance_tool...]\n";
+                   "panda_stiffness_press | panda_stiffness_slide | panda_impedance_tool | "
+                   "panda_stiffness_press_pose | panda_stiffness_slide_pose...]\n";
       return 0;
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "ictl_reproduce_panda: unknown option " << a << " (--help)\n";
@@ -218,7 +243,8 @@ int main(int argc, char** argv) try {
     }
   }
   if (names.empty() || names == std::vector<std::string>{"all"}) {
-    names = {"panda_stiffness_press", "panda_stiffness_slide", "panda_impedance_tool"};
+    names = {"panda_stiffness_press", "panda_stiffness_slide", "panda_impedance_tool",
+             "panda_stiffness_press_pose", "panda_stiffness_slide_pose"};
   }
   const sc::PandaModels models{
       ictl::urdf::load_chain(paths.urdf + "/panda.urdf", "panda_link0", "panda_link8"),
@@ -231,9 +257,19 @@ int main(int argc, char** argv) try {
   for (const auto& n : names) {
     for (const Runner r : runners) {
       if (n == "panda_stiffness_press") {
-        run_stiffness(sc::panda_stiffness_press(), models, r, paths);
+        run_stiffness(sc::panda_stiffness_press(), models, r, paths, n);
       } else if (n == "panda_stiffness_slide") {
-        run_stiffness(sc::panda_stiffness_slide(), models, r, paths);
+        run_stiffness(sc::panda_stiffness_slide(), models, r, paths, n);
+      } else if (n == "panda_stiffness_press_pose" || n == "panda_stiffness_slide_pose") {
+        const sc::PandaStiffnessScenario s = n == "panda_stiffness_press_pose"
+                                                 ? sc::panda_stiffness_press_pose()
+                                                 : sc::panda_stiffness_slide_pose();
+        run_stiffness(s, models, r, paths, n);
+        if (r == Runner::continuous) {  // the position law on the same scene, side by side
+          sc::PandaStiffnessScenario position = s;
+          position.pose = false;
+          run_stiffness(position, models, r, paths, n + "_position_law");
+        }
       } else if (n == "panda_impedance_tool") {
         run_impedance(sc::PandaImpedanceScenario(), models, r, paths);
       } else {

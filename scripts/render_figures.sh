@@ -89,6 +89,14 @@ for v in "" _1khz _mujoco; do
     fig panda_stiffness_slide$v.png panda_stiffness.gp panda_stiffness_slide$v.csv \
         "Panda, [SS] law: slide 20 cm on the table and back$where" 0.05
   fi
+  for scene in press slide; do
+    # the pose law beside the position law on the same scene (its continuous run)
+    if [[ -f "$results/panda_stiffness_${scene}_pose$v.csv" && -f "$results/panda_stiffness_${scene}_pose_position_law.csv" ]]; then
+      fig panda_stiffness_${scene}_pose$v.png panda_pose.gp panda_stiffness_${scene}_pose$v.csv \
+          "Panda, [SS] law on the pose ($scene, friction at the tip) beside the position law$where" \
+          "$results/panda_stiffness_${scene}_pose_position_law.csv"
+    fi
+  done
   if [[ -f "$results/panda_impedance_tool$v.csv" ]]; then
     # link 7 to flange 0.107 m; the tool 0.1 m; link 7 with tool and payload 2.0355 kg
     fig panda_impedance_tool$v.png panda_impedance.gp panda_impedance_tool$v.csv \

@@ -2,11 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
+#include "ictl/environment/plane.hpp"
 #include "ictl/environment/ring.hpp"
 #include "ictl/trajectories/planar.hpp"
 #include "ictl/trajectories/spatial.hpp"
 #include "ictl/trajectories/waypoints.hpp"
+#include "support/rejection.hpp"
 
 namespace {
 
@@ -126,3 +129,39 @@ TEST(Paths, ALineIsTheOneSegmentPath) {
 }
 
 }  // namespace
+
+// The plane's tangential friction: along the sliding velocity (the tool drags the surface), of
+// mu f_n + c |v_t| once |v_t| >> v_s, nothing at rest or off the surface; the normal force is the
+// frictionless one.
+TEST(PlaneSurface, TheFrictionActsAlongTheSlidingAndOnlyInContact) {
+  using Vec3 = Eigen::Vector3d;
+  ictl::ContactFriction<double> fr;
+  fr.mu = 0.3;
+  fr.viscous = 5;
+  fr.slip_speed = 0.01;
+  const ictl::PlaneSurface<double, 3> plane(Vec3::Zero(), Vec3::UnitZ(), 1e4, fr);
+  const Vec3 x(0.1, 0.2, -0.002);  // 2 mm in: f_n = 20 N
+  const Vec3 v(0.3, -0.4, 0.7);    // sliding at 0.5 m/s, the normal part ignored
+  const Vec3 f = plane.force(x, v);
+  EXPECT_NEAR(f.z(), -20, 1e-12);
+  const Vec3 t = f - f.z() * Vec3::UnitZ();
+  const Vec3 v_t(0.3, -0.4, 0);
+  EXPECT_NEAR(t.normalized().dot(v_t.normalized()), 1, 1e-12);
+  EXPECT_NEAR(t.norm(), 0.3 * 20 * std::tanh(50.0) + 5 * 0.5, 1e-9);
+  EXPECT_EQ(plane.force(x, Vec3(0, 0, 0.1)), Vec3(0, 0, -20));  // no sliding
+  EXPECT_EQ(plane.force(Vec3(0, 0, 0.001), v), Vec3::Zero());   // off the surface
+  const Vec3 slow = plane.force(x, Vec3(1e-6, 0, 0));           // linear near rest: mu f_n / v_s
+  EXPECT_NEAR(slow.x(), (0.3 * 20 / 0.01 + 5) * 1e-6, 1e-11);   // tanh: -(s / v_s)^2 / 3 relative
+  ictl::ContactFriction<double> bad = fr;
+  bad.mu = -0.1;
+  EXPECT_NE(ictl_support::rejection([&] {
+              ictl::PlaneSurface<double, 3>(Vec3::Zero(), Vec3::UnitZ(), 1e4, bad);
+            }).find("friction.mu"),
+            std::string::npos);
+  bad = fr;
+  bad.slip_speed = 0;
+  EXPECT_NE(ictl_support::rejection([&] {
+              ictl::PlaneSurface<double, 3>(Vec3::Zero(), Vec3::UnitZ(), 1e4, bad);
+            }).find("friction.slip_speed"),
+            std::string::npos);
+}

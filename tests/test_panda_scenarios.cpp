@@ -10,6 +10,7 @@
 #include <string>
 
 #include "ictl/scenarios/panda.hpp"
+#include "ictl/scenarios/panda_runner.hpp"
 #include "ictl/sim/run_report.hpp"
 #include "ictl/urdf/load.hpp"
 #ifdef ICTL_HAVE_MUJOCO
@@ -139,6 +140,49 @@ TEST(PandaScenarios, ImpedanceTracksAndIdentifiesTheUnknownToolAndPayload) {
   // The law's first command is the bare arm's gravity torque, 1.3 kg short of the plant's: the
   // limit ramps it in (without the limit: a jump of 7e3 N m/s).
   EXPECT_LE(torques.rate, 1000 * (1 + 1e-9));
+}
+
+// The slide with the tool held perpendicular to the table, friction at its tip pushing a moment
+// about the flange, at 1 kHz under the rate limit, read through a sensor (encoder noise, a
+// tachometer's, 0.1 N on the force, one tick late): the pose law holds the tilt where the position
+// law, on the same scene, lets the tool lean; both keep contact and stay within the limits.
+const sc::SensorLevels& pose_sensor() {
+  static const sc::SensorLevels l = [] {
+    sc::SensorLevels s;
+    s.q_noise = 2e-5;
+    s.qd_noise = 2e-3;
+    s.fe_noise = 0.1;
+    s.delay = 1;
+    return s;
+  }();
+  return l;
+}
+
+TEST(PandaScenarios, ThePoseLawHoldsTheToolUprightWhileSlidingWithFriction) {
+  const sc::PandaStiffnessScenario s = sc::panda_stiffness_slide_pose();
+  const auto setup = sc::PandaStiffnessSetup::make(s, models());
+  const auto pose = sc::run_panda_stiffness_pose(s, setup, sc::PandaLoop::sampled, pose_sensor(),
+                                                 [](const auto&, const auto&) {});
+  sc::PandaStiffnessScenario same = s;
+  same.pose = false;
+  const auto setup1 = sc::PandaStiffnessSetup::make(same, models());
+  const auto position = sc::run_panda_stiffness(same, setup1, sc::PandaLoop::sampled, pose_sensor(),
+                                                [](const auto&, const auto&) {});
+  std::printf(
+      "slide with friction, 1 kHz, sensor: tilt up to %.3g deg (pose law) against %.3g deg "
+      "(position law); at the end %.3g / %.3g deg; |f_e| >= %.3g / %.3g N while sliding; margins "
+      "%.3g / %.3g N m; rates %.4g / %.4g N m/s; (26) %.3g / %.3g N\n",
+      pose.tilt_max * 180 / M_PI, position.tilt_max * 180 / M_PI, pose.tilt_end * 180 / M_PI,
+      position.tilt_end * 180 / M_PI, pose.lift, position.lift, pose.torque.margin,
+      position.torque.margin, pose.torque.rate.worst, position.torque.rate.worst, pose.fe_star,
+      position.fe_star);
+  EXPECT_FALSE(pose.end.diverged);
+  EXPECT_FALSE(position.end.diverged);
+  EXPECT_LT(pose.tilt_max, 0.5 * position.tilt_max);  // measured 0.68 against 8.03 degrees
+  EXPECT_GT(pose.lift, 0.0);
+  EXPECT_GT(pose.torque.margin, 0.0);
+  EXPECT_EQ(pose.torque.clipped, 0U);
+  EXPECT_LE(pose.torque.rate.worst, 1000 * (1 + 1e-9));
 }
 
 #ifdef ICTL_HAVE_MUJOCO

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "ictl/ictl.hpp"
@@ -233,6 +234,212 @@ TEST(RedundantImpedance, TheSampledLoopCheckNamesTheGainAndRejectsAnUnstableOne)
   EXPECT_THROW(build(bad), std::invalid_argument);
   bad.loop_period = 2.0;  // beyond longest_period(): not a loop period
   EXPECT_THROW(build(bad), std::invalid_argument);
+}
+
+// --- The law on the pose (PoseTask): the Panda (n = 7 > m = 6) and the PUMA 560 (n = m = 6) ----
+
+using Puma = ictl::ChainModel<double, 6, 3, 1>;  // the tool length along tool0's z
+
+// Without its joints' viscous friction: the proof's plant has none (the law does not model it).
+const Puma& puma() {
+  static const Puma p(
+      [] {
+        auto d = ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/puma560.urdf",
+                                        "base_link", "tool0");
+        for (auto& j : d.joints) {
+          j.viscous = 0;
+        }
+        return d;
+      }(),
+      Eigen::Matrix3d::Identity(), {ictl::UncertainTranslation{"tool", Vec3::UnitZ()}});
+  return p;
+}
+
+template <class Arm>
+using PoseLaw = ictl::AdaptivePoseImpedanceController<Arm>;
+template <class Arm>
+using PoseTarget = ictl::HeldOrientation<double, ictl::SetPoint<double, 3>>;
+
+// Gains for errors of 0.3 m and 120 degrees: both parts critically damped in free motion
+// (s^2 + 20 s + 100 for the position, s^2 + 10 s + 25 for the rotation), K_D > M_d on each row.
+// Gamma_d in proportion to each parameter's square (a zero one barely adapts): a turn of the wrist
+// drives the estimates of its small inertias hard through J_w M0^-1, and a uniform gain (0.05, or
+// a floor of 1e-6) makes M^ indefinite within 0.04-0.2 s; the loop of the proof, qdd fed back, is
+// then ill-posed (M - M^ + M0 nearly singular).
+template <class Arm>
+typename PoseLaw<Arm>::Gains pose_gains(const Arm& arm) {
+  typename PoseLaw<Arm>::Gains g;
+  g.M_d.setConstant(2);
+  g.B_d.setConstant(50);
+  g.K_d.setConstant(150);
+  g.K_D.setConstant(40);
+  g.Gamma_d = (arm.dynamic_parameters().array().square() + 1e-12).matrix();
+  g.Gamma_k.setConstant(1.0);
+  g.Lambda_k.setConstant(50);
+  g.lambda = 10;
+  g.lambda_a = 1.0 / 60;
+  g.rotation.M_d = 0.2;
+  g.rotation.B_d = 3;
+  g.rotation.K_d = 10;
+  g.rotation.K_P = 5;
+  g.rotation.K_D = 2;
+  return g;
+}
+
+// A mutant that reverses the rotational damping: it reads w_d = 2 w, so that zeta_R = +w.
+template <class Arm>
+struct ReversedRotationalDamping : PoseLaw<Arm> {
+  using Base = PoseLaw<Arm>;
+  using Base::Base;
+  typename Base::Output evaluate(const typename Base::MeasurementType& m,
+                                 const typename Base::Reference& r,
+                                 const typename Base::State& s) const noexcept {
+    typename Base::Reference bent = r;
+    const auto ws = this->model().workspace(m.q);
+    bent.w_d = 2 * this->model().angular_jacobian(ws) * m.qd;
+    return Base::evaluate(m, bent, s);
+  }
+};
+
+struct PoseTrace {
+  double V0 = 0, max_increase = 0, position_end = 0, angle_end = 0, angle_max = 0;
+  double position_start = 0, angle_start = 0;
+};
+
+// The proof's loop (the plant's qdd fed back) from 0.29 m and 120 degrees off a set point, 10 % off
+// every inertial parameter and 2 cm off the tool length; V (the honest law's, at each step) from
+// the law or from a mutant driving the arm.
+template <class Arm, class Driver>
+PoseTrace pose_run(const Arm& arm, const typename Arm::JointVector& q0, double duration) {
+  using Law = PoseLaw<Arm>;
+  using Loop = ictl::ClosedLoop<Arm, Driver, ictl::FreeSpace<double, 3>, PoseTarget<Arm>>;
+  typename Law::Options o = Law::Options::unclipped();
+  if constexpr (Arm::kDof > 6) {
+    o.posture = q0;
+    o.posture_stiffness.setConstant(5);
+    o.posture_damping.setConstant(2);
+  }
+  const typename Arm::DynParams thd0 = 0.9 * arm.dynamic_parameters();
+  const typename Arm::KinParams thk0 = arm.kinematic_parameters().array() - 0.02;
+  const ictl::PdPotential<double, 3> U(Vec3::Constant(200));
+  const Law law(arm, U, pose_gains(arm), thd0, thk0, ictl::AccelerationSource::measured, o);
+  const Driver driver(arm, U, pose_gains(arm), thd0, thk0, ictl::AccelerationSource::measured, o);
+  const auto w0 = arm.workspace(q0);
+  const Eigen::Quaterniond q_d(
+      Eigen::AngleAxisd(2 * M_PI / 3, Vec3(1, 1, 0).normalized()).toRotationMatrix() *
+      arm.orientation(w0));
+  const PoseTarget<Arm> target(ictl::SetPoint<double, 3>(arm.position(w0) + Vec3(0.2, -0.15, 0.15)),
+                               q_d);
+  typename Loop::Options lo;
+  lo.measured_acceleration = true;
+  const Loop loop(arm, driver, {}, target, lo);
+  ictl::SimulationSettings set;
+  set.step = 2e-4;
+  set.duration = duration;
+  set.log_period = 2e-4;
+  PoseTrace tr;
+  tr.angle_start = 2 * M_PI / 3;
+  tr.position_start = 0.25 * std::sqrt(1.36);  // |(0.2, -0.15, 0.15)|
+  double prev = NAN;
+  ictl::simulate(
+      loop, loop.initial_state(q0, Arm::JointVector::Zero()), set,
+      [&](double t, const typename Loop::State& X) {
+        const auto sig = loop.signals(t, X);
+        const auto out = law.evaluate(sig.measurement, sig.reference, sig.controller_state);
+        const double V = law.lyapunov(out, sig.controller_state, arm.dynamic_parameters(),
+                                      arm.kinematic_parameters());
+        if (std::isnan(prev)) {
+          tr.V0 = V;
+        } else {
+          tr.max_increase = std::max(tr.max_increase, V - prev);
+        }
+        prev = V;
+        tr.position_end = (sig.reference.x - sig.measurement.x).norm();
+        tr.angle_end = out.e_R.norm();
+        tr.angle_max = std::max(tr.angle_max, tr.angle_end);
+      });
+  return tr;
+}
+
+Vec7 panda_start() {
+  Vec7 q;
+  q << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
+  return q;
+}
+Puma::JointVector puma_start() {
+  Puma::JointVector q;
+  q << 0.2, -0.5, 0.4, 0.3, 0.9, 0.2;
+  return q;
+}
+
+template <class Arm>
+void expect_the_pose_law_keeps_v(const char* name, const Arm& arm,
+                                 const typename Arm::JointVector& q0) {
+  const PoseTrace tr = pose_run<Arm, PoseLaw<Arm>>(arm, q0, 2.0);
+  std::printf(
+      "%s, pose law from 0.29 m and 120 degrees: V(0) = %.5g, largest step increase %.3g; at 2 s "
+      "|x_d - x| = %.3g mm, |e| = %.3g rad (largest %.3g)\n",
+      name, tr.V0, tr.max_increase, 1e3 * tr.position_end, tr.angle_end, tr.angle_max);
+  EXPECT_LE(tr.max_increase, kIncreaseTolerance * tr.V0);
+  // The estimates start 10 % off and converge slowly (the proof is asymptotic): at 2 s the errors
+  // are 4-10 % (position) and 9-13 % (orientation) of the initial ones. Asked: below a quarter.
+  EXPECT_LT(tr.position_end, 0.25 * tr.position_start);
+  EXPECT_LT(tr.angle_end, 0.25 * tr.angle_start);
+  EXPECT_LT(tr.angle_max, M_PI);  // the short way: never past the half turn
+  const PoseTrace bad = pose_run<Arm, ReversedRotationalDamping<Arm>>(arm, q0, 0.05);
+  std::printf("%s, rotational damping reversed: largest step increase of V %.3g\n", name,
+              bad.max_increase);
+  EXPECT_GT(bad.max_increase, kIncreaseTolerance * bad.V0);
+}
+
+TEST(PoseImpedance, VDoesNotIncreaseOnThePandaFromLargeErrors) {
+  expect_the_pose_law_keeps_v("Panda", panda(), panda_start());
+}
+
+TEST(PoseImpedance, VDoesNotIncreaseOnThePumaFromLargeErrors) {
+  expect_the_pose_law_keeps_v("PUMA 560", puma(), puma_start());
+}
+
+// The PUMA's wrist singularity (q5 = 0: the axes of joints 4 and 6 aligned, J = [J^; J_w] of rank
+// 5): the pose law's J^-1 is the damped one there, and the command is finite and within its limits
+// on the way through, for any velocity and reference; at q5 = 0 itself it reports the singularity.
+TEST(PoseImpedance, TheWristSingularityGivesAFiniteBoundedCommand) {
+  using Law = PoseLaw<Puma>;
+  Law::Options o;
+  o.torque_limit << 97.6, 186.4, 89.4, 24.2, 20.1, 21.3;  // the PUMA 560's motor limits x gearing
+  const Law law(puma(), ictl::PdPotential<double, 3>(Vec3::Constant(200)), pose_gains(puma()),
+                puma().dynamic_parameters(), puma().kinematic_parameters(), o);
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> sym(-1, 1);
+  double worst = 0;
+  int singular = 0;
+  for (int k = 0; k < 2000; ++k) {
+    Law::MeasurementType m;
+    m.q = puma_start();
+    m.q(4) = k < 1000 ? 0.0 : 1e-4 * (k - 1500);  // on it, then through it
+    for (int i = 0; i < 6; ++i) {
+      m.qd(i) = 2 * sym(gen);
+    }
+    const auto ws = puma().workspace(m.q);
+    m.x = puma().position(ws);
+    m.fe = 20 * Vec3(sym(gen), sym(gen), sym(gen));
+    Law::Reference r;
+    r.x = m.x + 0.1 * Vec3(sym(gen), sym(gen), sym(gen));
+    r.q_d =
+        Eigen::Quaterniond(Eigen::AngleAxisd(M_PI * sym(gen), Vec3::UnitZ()).toRotationMatrix() *
+                           puma().orientation(ws));
+    r.w_d = Vec3(sym(gen), sym(gen), sym(gen));
+    const auto out = law.evaluate(m, r, law.initial_state(m));
+    ASSERT_TRUE(out.u.allFinite());
+    ASSERT_TRUE(out.state_dot.allFinite());
+    worst = std::max(worst, out.u.cwiseAbs().cwiseQuotient(o.torque_limit).maxCoeff());
+    singular += k < 1000 && out.status == ictl::ControlStatus::singular_jacobian;
+  }
+  std::printf(
+      "through the wrist singularity: largest |u_i| / T_i = %.3g; singular reported %d / 1000\n",
+      worst, singular);
+  EXPECT_LE(worst, 1.0);
+  EXPECT_EQ(singular, 1000);
 }
 
 }  // namespace

@@ -417,20 +417,21 @@ TEST(PoseStiffness, TheBoundHoldsWithTheRotationalPartAtTenToTheFiveStates) {
         Vec3::Ones(), Vec3::Constant(0.3), 0.01, g.null_bound);
     const Vec3 MD = g.form == ictl::StiffnessForm::sp_sd ? env.M_D : Vec3::Constant(3.0);
     PoseLaw::RotationGains r;
-    r.R_d = random_rotation(gen);
+    const Eigen::Quaterniond q_d(random_rotation(gen));
     r.K_R = 1 + 200 * unit(gen);
     r.K_W = 0.1 + 20 * unit(gen);
     const PoseLaw law(panda(), g, sp(env.M_P), sd(MD), r, Sat(0.9 * MR, MR), SatD(MW));
     for (int k = 0; k < 5000; ++k, ++states) {
-      ictl::Measurement<double, 7, 3> m;
+      PoseLaw::MeasurementType m;
       for (int i = 0; i < 7; ++i) {
         const double lo = panda().lower_limits()(i), hi = panda().upper_limits()(i);
         m.q(i) = lo + (hi - lo) * unit(gen);
         m.qd(i) = 3 * sym(gen);
       }
       m.x = panda().position(panda().workspace(m.q));
-      ictl::TaskReference<double, 3> ref;
+      PoseLaw::Reference ref;
       ref.x = m.x + 0.5 * Vec3(sym(gen), sym(gen), sym(gen));
+      ref.q_d = q_d;
       const auto out = law.evaluate(m, ref, {});
       ASSERT_EQ(out.status, ictl::ControlStatus::ok);
       ASSERT_LE(out.m_R.norm(), MR + MW + 1e-12);
@@ -450,7 +451,6 @@ TEST(PoseStiffness, WithoutTheRotationalGainsItIsThePositionLaw) {
   g.null_bound = 1;
   const Law position(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)));
   PoseLaw::RotationGains r;
-  r.R_d.setIdentity();
   r.K_R = 0;
   r.K_W = 0;
   const PoseLaw pose(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(1.8, 2.0), SatD(1.0));
@@ -458,14 +458,15 @@ TEST(PoseStiffness, WithoutTheRotationalGainsItIsThePositionLaw) {
   std::uniform_real_distribution<double> sym(-1, 1);
   double worst = 0;
   for (int k = 0; k < 1000; ++k) {
-    ictl::Measurement<double, 7, 3> m;
+    PoseLaw::MeasurementType m;
     for (int i = 0; i < 7; ++i) {
       m.q(i) = 1.5 * sym(gen);
       m.qd(i) = 2 * sym(gen);
     }
     m.x = panda().position(panda().workspace(m.q));
-    ictl::TaskReference<double, 3> ref;
+    PoseLaw::Reference ref;
     ref.x = m.x + 0.2 * Vec3(sym(gen), sym(gen), sym(gen));
+    ref.q_d = Eigen::Quaterniond(random_rotation(gen));
     worst =
         std::max(worst, (pose.compute(m, ref) - position.compute(m, ref)).cwiseAbs().maxCoeff());
   }
@@ -508,14 +509,16 @@ PoseRun pose_run() {
   q0 << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
   const auto w0 = panda().workspace(q0);
   PoseLaw::RotationGains r;
-  r.R_d = Eigen::AngleAxisd(2 * M_PI / 3, Vec3(1, 1, 0).normalized()).toRotationMatrix() *
-          panda().orientation(w0);
+  const Eigen::Quaterniond q_d(
+      Eigen::AngleAxisd(2 * M_PI / 3, Vec3(1, 1, 0).normalized()).toRotationMatrix() *
+      panda().orientation(w0));
   r.K_R = 20;
   r.K_W = kPoseKW;
   const L law(panda(), g, sp(Vec3(4, 4, 4)), sd(Vec3(2, 2, 2)), r, Sat(2.7, 3.0), SatD(kPoseMW));
   const Vec3 target = panda().position(w0) + Vec3(0.2, -0.15, 0.15);
-  using Loop = ictl::ClosedLoop<Panda, L, ictl::FreeSpace<double, 3>, ictl::SetPoint<double, 3>>;
-  const Loop loop(panda(), law, {}, ictl::SetPoint<double, 3>(target));
+  using Target = ictl::HeldOrientation<double, ictl::SetPoint<double, 3>>;
+  using Loop = ictl::ClosedLoop<Panda, L, ictl::FreeSpace<double, 3>, Target>;
+  const Loop loop(panda(), law, {}, Target(ictl::SetPoint<double, 3>(target), q_d));
   ictl::SimulationSettings set;
   set.duration = 10.0;
   set.step = 2e-4;
@@ -565,13 +568,8 @@ TEST(PoseStiffness, TheRotationalPartIsValidated) {
     });
   };
   PoseLaw::RotationGains r;
-  r.K_R = 10;
   r.K_W = 1;
-  EXPECT_NE(make(r, 2.0).find("R_d"), std::string::npos);  // left unset
-  r.R_d.setIdentity();
-  r.R_d(0, 1) = 0.1;
-  EXPECT_NE(make(r, 2.0).find("R_d"), std::string::npos);  // not a rotation
-  r.R_d.setIdentity();
+  EXPECT_NE(make(r, 2.0).find("K_R was not set"), std::string::npos);
   r.K_R = -1;
   EXPECT_NE(make(r, 2.0).find("K_R"), std::string::npos);
   r.K_R = 10;

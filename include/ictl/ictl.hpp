@@ -4,6 +4,7 @@
 
 #include "ictl/version.hpp"
 
+#include "ictl/core/pose.hpp"
 #include "ictl/core/rotation.hpp"
 #include "ictl/core/types.hpp"
 

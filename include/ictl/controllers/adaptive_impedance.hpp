@@ -22,6 +22,21 @@
 // N^T = I - J^T J^#T (Options), which keeps the task-space closed loop (28a) of the proof:
 // J J^# = I and J M0^-1 N^T = 0 (docs/theory.md says what the proof then covers).
 //
+// The pose (PoseTask, beyond the paper): m = 6 rows, the position rows above and three rotational
+// rows in the base frame with isotropic gains,
+//
+//   xi_R = e(R_d, R(q)) - phi_fe,   zeta_R = w_d - J_w(q) qd - d/dt phi_fe,
+//   m_dR phi_fe'' + b_dR phi_fe' + k_dR phi_fe = m_e                    (11) on the contact moment,
+//   a_R  = wd_d - phi_fe'' + m_dR^-1 [k_PR xi_R + k_DR zeta_R]          (19) with U_R =
+//   k_PR|xi_R|^2/2,
+//
+// e the orientation error of core/rotation.hpp (R_d = exp([e]x) R), J = [J^; J_w] in (16) and in
+// Phi_d, Phi_e (17)-(18), J^T [f_e; m_e] for the contact term and M_d (xi~ + zeta^) with the
+// rotational rows m_dR (xi_R + zeta_R) as the weight of (17)-(18). J_w and the moment's term do not
+// depend on theta_k; the kinematic prediction (18) stays on the position rows. V of (31) gains the
+// rotational rows of eps^T X eps and U_R; docs/theory.md, "The adaptive law on the pose", derives
+// dV/dt and says what it covers (set-point orientations, contacts without a moment).
+//
 // d/dt(J^) qd is the total time derivative of the estimated task velocity J(q, theta_k^) qd at
 // fixed qd: (dJ/dq qd) qd at theta_k^ plus Y_k(q, qd) d/dt theta_k^ (J is linear in theta_k). Both
 // terms are needed for the closed loop (28a) of the proof, and the second is available without qdd
@@ -33,10 +48,13 @@
 
 #include <limits>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/controllers/sampled_loop.hpp"
 #include "ictl/core/linalg.hpp"
+#include "ictl/core/pose.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/models/concept.hpp"
@@ -45,14 +63,16 @@ namespace ictl {
 
 /// Controller state of the adaptive impedance law: estimates and every filter state, packed in one
 /// fixed-size vector so the simulator's integrator advances it together with the plant.
-template <typename Scalar, int N, int M, int R, int P>
-class AdaptiveImpedanceState : public Vector<Scalar, P + R + 4 * M + M * R + N> {
+/// MF is the number of rows of the impedance filter (11): m, or m + 3 on the pose (the rotational
+/// impedance's too).
+template <typename Scalar, int N, int M, int R, int P, int MF = M>
+class AdaptiveImpedanceState : public Vector<Scalar, P + R + 2 * MF + 2 * M + M * R + N> {
  public:
   static constexpr int kThetaD = 0;            ///< theta_d^ (p)
   static constexpr int kThetaK = kThetaD + P;  ///< theta_k^ (r)
-  static constexpr int kXfe = kThetaK + R;     ///< x_fe, output of F(s) (m)
-  static constexpr int kXdFe = kXfe + M;       ///< d/dt x_fe (m)
-  static constexpr int kW = kXdFe + M;     ///< w = [lambda/(lambda + s)] x, so z = lambda (x - w)
+  static constexpr int kXfe = kThetaK + R;     ///< x_fe, output of F(s) (MF)
+  static constexpr int kXdFe = kXfe + MF;      ///< d/dt x_fe (MF)
+  static constexpr int kW = kXdFe + MF;    ///< w = [lambda/(lambda + s)] x, so z = lambda (x - w)
   static constexpr int kWk = kW + M;       ///< W_k, column-major (m x r)
   static constexpr int kW0 = kWk + M * R;  ///< [lambda/(lambda + s)] v_0, the known velocity
   static constexpr int kVa =
@@ -103,10 +123,10 @@ class AdaptiveImpedanceState : public Vector<Scalar, P + R + 4 * M + M * R + N> 
   auto theta_d_hat() const { return this->template segment<P>(kThetaD); }
   auto theta_k_hat() { return this->template segment<R>(kThetaK); }
   auto theta_k_hat() const { return this->template segment<R>(kThetaK); }
-  auto x_fe() { return this->template segment<M>(kXfe); }
-  auto x_fe() const { return this->template segment<M>(kXfe); }
-  auto xd_fe() { return this->template segment<M>(kXdFe); }
-  auto xd_fe() const { return this->template segment<M>(kXdFe); }
+  auto x_fe() { return this->template segment<MF>(kXfe); }
+  auto x_fe() const { return this->template segment<MF>(kXfe); }
+  auto xd_fe() { return this->template segment<MF>(kXdFe); }
+  auto xd_fe() const { return this->template segment<MF>(kXdFe); }
   auto w() { return this->template segment<M>(kW); }
   auto w() const { return this->template segment<M>(kW); }
   Eigen::Map<WkMatrix> W_k() { return Eigen::Map<WkMatrix>(this->data() + kWk); }
@@ -144,6 +164,46 @@ struct AdaptiveImpedanceGains {
   Scalar lambda = detail::unset<Scalar>();    ///< cut-off of the filters (5) [rad/s]
   Scalar lambda_a = detail::unset<Scalar>();  ///< time constant of the acceleration filter [s]
 };
+
+/// The task of the adaptive law: the tool point's position, as in [AI] (m = the model's task
+/// dimension) ...
+struct PositionTask {
+  static constexpr int kRotationRows = 0;
+};
+/// ... or its pose (beyond the paper): the position and the tool frame's orientation, m = 6.
+struct PoseTask {
+  static constexpr int kRotationRows = 3;
+};
+
+/// The rotational half of the pose task's gains, isotropic (scalars: the argument of
+/// docs/theory.md, "The adaptive law on the pose", needs each rotational gain to be a multiple of
+/// the identity). Unset until given, like the position gains.
+template <typename Scalar>
+struct RotationalImpedanceGains {
+  Scalar M_d = detail::unset<Scalar>();  ///< desired rotational inertia of (11) [kg m^2]
+  Scalar B_d = detail::unset<Scalar>();  ///< desired rotational damping of (11) [N m s/rad]
+  Scalar K_d = detail::unset<Scalar>();  ///< desired rotational stiffness of (11) [N m/rad]
+  Scalar K_P = detail::unset<Scalar>();  ///< the rotational potential U_R = K_P |xi_R|^2 / 2
+  Scalar K_D = detail::unset<Scalar>();  ///< the rotational derivative gain of (19)
+};
+
+/// The pose task's gains: the position rows' (AdaptiveImpedanceGains) and the rotational ones.
+template <typename Scalar, int M, int R, int P>
+struct AdaptivePoseImpedanceGains : AdaptiveImpedanceGains<Scalar, M, R, P> {
+  RotationalImpedanceGains<Scalar> rotation;
+};
+
+namespace detail {
+template <typename Scalar, int K>
+struct RotationalOutput {};
+/// What the pose law reports of its rotational rows.
+template <typename Scalar>
+struct RotationalOutput<Scalar, 3> {
+  Vector<Scalar, 3> e_R = Vector<Scalar, 3>::Zero();     ///< e(R_d, R), core/rotation.hpp [rad]
+  Vector<Scalar, 3> xi_R = Vector<Scalar, 3>::Zero();    ///< xi_R = e - phi_fe
+  Vector<Scalar, 3> zeta_R = Vector<Scalar, 3>::Zero();  ///< zeta_R = w_d - w - d/dt phi_fe
+};
+}  // namespace detail
 
 /// Safety and adaptation options of the adaptive impedance law. torque_limit must be given; the
 /// other defaults change nothing of the law as published (infinite boxes, no posture term).
@@ -193,33 +253,43 @@ struct AdaptiveImpedanceOptions {
 
 /// The adaptive impedance controller of [AI], for any model providing the parameterised kinematics,
 /// dynamics and regressors of Properties 1, 3 and 4 (ictl::TwoLinkArm, ictl::ChainModel; the
-/// concept is in docs/bring_your_own_robot.md).
-template <class Model, class Potential = PdPotential<typename Model::Scalar, Model::kTaskDim>>
+/// concept is in docs/bring_your_own_robot.md). Task = PoseTask adds the tool frame's orientation
+/// (a model with orientation(ws), angular_jacobian(ws) and angular_jacobian_dot_qdot(ws, qd):
+/// ictl::ChainModel); AdaptivePoseImpedanceController names it.
+template <class Model, class Potential = PdPotential<typename Model::Scalar, Model::kTaskDim>,
+          class Task = PositionTask>
 class AdaptiveImpedanceController {
  public:
   using Scalar = typename Model::Scalar;
   static constexpr int N = Model::kDof;
-  static constexpr int M = Model::kTaskDim;
+  static constexpr int M = Model::kTaskDim;  ///< the position rows
+  static constexpr int K = Task::kRotationRows;
+  static constexpr int MT = M + K;  ///< the task's rows: m of (16)-(19)
   static constexpr int R = Model::kKinParams;
   static constexpr int P = Model::kDynParams;
-  static_assert(N >= M, "a task of more coordinates than joints");
+  static_assert(N >= MT, "a task of more coordinates than joints");
+  static_assert(K == 0 || M == 3, "the pose task needs the tool point in space (m = 3)");
 
   using JointVector = Vector<Scalar, N>;
   using JointMatrix = Matrix<Scalar, N, N>;
   using TaskVector = Vector<Scalar, M>;
   using JacobianType = Matrix<Scalar, M, N>;
+  using FullVector = Vector<Scalar, MT>;       ///< a vector of the task's rows
+  using FullJacobian = Matrix<Scalar, MT, N>;  ///< [J^; J_w] on the pose, J^ otherwise
   using KinParams = typename Model::KinParams;
   using DynParams = typename Model::DynParams;
-  using State = AdaptiveImpedanceState<Scalar, N, M, R, P>;
-  using MeasurementType = Measurement<Scalar, N, M>;
-  using Reference = TaskReference<Scalar, M>;
+  using State = AdaptiveImpedanceState<Scalar, N, M, R, P, MT>;
+  using MeasurementType =
+      std::conditional_t<K == 0, Measurement<Scalar, N, M>, PoseMeasurement<Scalar, N>>;
+  using Reference = std::conditional_t<K == 0, TaskReference<Scalar, M>, PoseReference<Scalar>>;
   static constexpr int kStateSize = State::kSize;
 
-  using Gains = AdaptiveImpedanceGains<Scalar, M, R, P>;
+  using Gains = std::conditional_t<K == 0, AdaptiveImpedanceGains<Scalar, M, R, P>,
+                                   AdaptivePoseImpedanceGains<Scalar, M, R, P>>;
   using Options = AdaptiveImpedanceOptions<Scalar, N, R, P>;
 
   /// Everything one evaluation produces; `state_dot` is d/dt of the controller state.
-  struct Output {
+  struct Output : detail::RotationalOutput<Scalar, K> {
     JointVector u = JointVector::Zero();  ///< commanded joint torque tau of (16)
     State state_dot;
     TaskVector xi = TaskVector::Zero();          ///< impedance error xi~ (10)
@@ -255,7 +325,10 @@ class AdaptiveImpedanceController {
         acceleration_(acceleration),
         options_(options) {
     validate();
-    inv_M_d_ = gains_.M_d.cwiseInverse();
+    rows(gains_.M_d, &RotationalImpedanceGains<Scalar>::M_d, M_d_);
+    rows(gains_.B_d, &RotationalImpedanceGains<Scalar>::B_d, B_d_);
+    rows(gains_.K_d, &RotationalImpedanceGains<Scalar>::K_d, K_d_);
+    inv_M_d_ = M_d_.cwiseInverse();
     if (options_.loop_period > 0) {
       detail::require_stable_sampled_loop("ictl::AdaptiveImpedanceController", sampled_loop());
     }
@@ -330,10 +403,11 @@ class AdaptiveImpedanceController {
     const bool measured = acceleration_ == AccelerationSource::measured;
     const bool state_finite = detail::all_finite(s);
     const bool q_valid = detail::within(m.q, b.q);
-    const bool readings_valid = detail::all_of(
-        detail::within(m.qd, b.qd), detail::within(m.x, b.x), detail::within(m.fe, b.fe),
-        !measured || detail::within(m.qdd, b.qdd), detail::within(ref.x, b.x),
-        detail::within(ref.xd, b.qd), detail::within(ref.xdd, b.qdd));
+    const bool readings_valid =
+        detail::all_of(detail::within(m.qd, b.qd), detail::within(m.x, b.x),
+                       detail::within(m.fe, b.fe), !measured || detail::within(m.qdd, b.qdd),
+                       detail::within(ref.x, b.x), detail::within(ref.xd, b.qd),
+                       detail::within(ref.xdd, b.qdd), rotational_inputs_valid(m, ref));
     if (!detail::all_of(state_finite, q_valid, readings_valid)) {
       return safe_command(m, s, state_finite, q_valid);
     }
@@ -344,30 +418,46 @@ class AdaptiveImpedanceController {
     const DynParams thd =
         s.theta_d_hat().cwiseMax(options_.theta_d_min).cwiseMin(options_.theta_d_max);
 
-    // Impedance filter (11): M_d xdd_fe + B_d xd_fe + K_d x_fe = f_e.
-    const TaskVector x_fe = s.x_fe();
-    const TaskVector xd_fe = s.xd_fe();
-    const TaskVector xdd_fe = inv_M_d_.cwiseProduct(m.fe - gains_.B_d.cwiseProduct(xd_fe) -
-                                                    gains_.K_d.cwiseProduct(x_fe));
+    // Impedance filter (11): M_d xdd_fe + B_d xd_fe + K_d x_fe = f_e (on the pose, its rotational
+    // rows are driven by the contact moment m_e).
+    const FullVector fe = contact(m);
+    const FullVector x_fe = s.x_fe();
+    const FullVector xd_fe = s.xd_fe();
+    const FullVector xdd_fe =
+        inv_M_d_.cwiseProduct(fe - B_d_.cwiseProduct(xd_fe) - K_d_.cwiseProduct(x_fe));
 
-    const JacobianType Jh = model_.jacobian(ws, thk);
+    const FullJacobian Jh = jacobian(ws, thk);
     const JointMatrix M0 = model_.inertia(ws, theta_d0_);
     const JointMatrix M0_inv = linalg::inverse_symmetric(M0);
 
-    out.xi = ref.x - m.x - x_fe;            // (10)
-    out.zeta = ref.xd - Jh * m.qd - xd_fe;  // zeta^ = xd_d - xd^ - xd_fe
-    const TaskVector a = ref.xdd - xdd_fe +
-                         inv_M_d_.cwiseProduct(potential_.gradient(out.xi) +
-                                               gains_.K_D.cwiseProduct(out.zeta));  // (19)
+    out.xi = ref.x - m.x - x_fe.template head<M>();  // (10)
+    out.zeta = ref.xd - Jh.template topRows<M>() * m.qd -
+               xd_fe.template head<M>();  // zeta^ = xd_d - xd^ - xd_fe
+    FullVector a;
+    a.template head<M>() =
+        ref.xdd - xdd_fe.template head<M>() +
+        inv_M_d_.template head<M>().cwiseProduct(potential_.gradient(out.xi) +
+                                                 gains_.K_D.cwiseProduct(out.zeta));  // (19)
+    FullVector weighted;  // M_d (xi~ + zeta^), the weight of (17)-(18)
+    weighted.template head<M>() = gains_.M_d.cwiseProduct(out.xi + out.zeta);
+    if constexpr (K > 0) {  // the rotational rows: (10), zeta^ and (19) on the orientation
+      const RotationalImpedanceGains<Scalar>& g = gains_.rotation;
+      out.e_R = orientation_error(ref.q_d, Eigen::Quaternion<Scalar>(model_.orientation(ws)));
+      out.xi_R = out.e_R - x_fe.template tail<3>();
+      out.zeta_R = ref.w_d - Jh.template bottomRows<3>() * m.qd - xd_fe.template tail<3>();
+      a.template tail<3>() =
+          ref.wd_d - xdd_fe.template tail<3>() + (g.K_P * out.xi_R + g.K_D * out.zeta_R) / g.M_d;
+      weighted.template tail<3>() = g.M_d * (out.xi_R + out.zeta_R);
+    }
 
     const JointVector v_a = s.v_a();
     out.qdd_used = measured ? m.qdd : JointVector((m.qd - v_a) / gains_.lambda_a);
 
     // Adaptation laws (17)-(18), projected onto the box of the estimates.
-    const Matrix<Scalar, M, N> JM0_inv = Jh * M0_inv;
-    const Matrix<Scalar, M, P> Phi_d = JM0_inv * model_.dynamic_regressor(ws, m.qd, out.qdd_used);
-    const Matrix<Scalar, M, R> Phi_e = JM0_inv * model_.contact_regressor(ws, m.fe);
-    const TaskVector weighted = gains_.M_d.cwiseProduct(out.xi + out.zeta);
+    const Matrix<Scalar, MT, N> JM0_inv = Jh * M0_inv;
+    const Matrix<Scalar, MT, P> Phi_d = JM0_inv * model_.dynamic_regressor(ws, m.qd, out.qdd_used);
+    // The contact regressor of J^T f_e (the moment's J_w^T m_e has no uncertain parameter).
+    const Matrix<Scalar, MT, R> Phi_e = JM0_inv * model_.contact_regressor(ws, m.fe);
     const typename State::WkMatrix Wk = s.W_k();
     const TaskVector z = gains_.lambda * (m.x - s.w());  // (5) from measured position
     const DynParams thd_dot =
@@ -381,18 +471,22 @@ class AdaptiveImpedanceController {
             Wk.transpose() * gains_.Lambda_k.cwiseProduct(detail::product(Wk, thk) + s.w0() - z))),
         options_.theta_k_min, options_.theta_k_max);
 
-    // d/dt(J^) qd, total derivative (see the header comment).
+    // d/dt(J^) qd, total derivative (see the header comment); J_w does not depend on theta_k.
     const Matrix<Scalar, M, R> Yk = model_.kinematic_regressor(ws, m.qd);
-    const TaskVector Jhdot_qd =
+    FullVector Jhdot_qd;
+    Jhdot_qd.template head<M>() =
         model_.jacobian_dot_qdot(ws, m.qd, thk) + detail::product(Yk, thk_dot);
+    if constexpr (K > 0) {
+      Jhdot_qd.template tail<3>() = model_.angular_jacobian_dot_qdot(ws, m.qd);
+    }
 
     // (16) with delta_M of (25); J^-1 damped near a singularity.
     const JointMatrix Mh = model_.inertia(ws, thd);
     out.inertia_estimate_positive = positive_definite(Mh);
     const bool drop_delta_M = options_.drop_indefinite_inertia & !out.inertia_estimate_positive;
-    out.u = M0 * inverse_times(Jh, M0_inv, TaskVector(a - Jhdot_qd), out.status) +
-            model_.coriolis(ws, m.qd, thd) + model_.gravity(ws, thd) + Jh.transpose() * m.fe;
-    if constexpr (N > M) {
+    out.u = M0 * inverse_times(Jh, M0_inv, FullVector(a - Jhdot_qd), out.status) +
+            model_.coriolis(ws, m.qd, thd) + model_.gravity(ws, thd) + Jh.transpose() * fe;
+    if constexpr (N > MT) {
       out.u += posture_torque(Jh, M0_inv, m);
     }
     if (!drop_delta_M) {
@@ -442,6 +536,10 @@ class AdaptiveImpedanceController {
     row.add("alpha", out.qdd_used);
     row.add("status", static_cast<double>(static_cast<int>(out.status)));
     row.add("Mh_pd", out.inertia_estimate_positive ? 1.0 : 0.0);
+    if constexpr (K > 0) {
+      row.add("eo", out.e_R);
+      row.add("xiR", out.xi_R);
+    }
   }
 
   /// V of (31), given an evaluation at state s and the true parameters (for analysis and tests).
@@ -454,12 +552,66 @@ class AdaptiveImpedanceController {
     const Scalar quad = xi.dot(gains_.K_D.cwiseProduct(xi)) +
                         Scalar(2) * xi.dot(gains_.M_d.cwiseProduct(zeta)) +
                         zeta.dot(gains_.M_d.cwiseProduct(zeta));
-    return Scalar(0.5) * (quad + ed.dot(ed.cwiseQuotient(gains_.Gamma_d)) +
-                          ek.dot(ek.cwiseQuotient(gains_.Gamma_k))) +
-           potential_.value(xi);
+    Scalar V = Scalar(0.5) * (quad + ed.dot(ed.cwiseQuotient(gains_.Gamma_d)) +
+                              ek.dot(ek.cwiseQuotient(gains_.Gamma_k))) +
+               potential_.value(xi);
+    if constexpr (K > 0) {  // the rotational rows of eps^T X eps, and U_R
+      const RotationalImpedanceGains<Scalar>& g = gains_.rotation;
+      V += Scalar(0.5) *
+           ((g.K_D + g.K_P) * out.xi_R.squaredNorm() +
+            Scalar(2) * g.M_d * out.xi_R.dot(out.zeta_R) + g.M_d * out.zeta_R.squaredNorm());
+    }
+    return V;
   }
 
  private:
+  // A gain's full rows: the position rows', then (on the pose) the rotational scalar three times.
+  void rows(const TaskVector& position, Scalar RotationalImpedanceGains<Scalar>::*rotational,
+            FullVector& out) const {
+    out.template head<M>() = position;
+    if constexpr (K > 0) {
+      out.template tail<3>().setConstant(gains_.rotation.*rotational);
+    } else {
+      static_cast<void>(rotational);
+    }
+  }
+
+  // [f_e; m_e] on the pose, f_e otherwise.
+  static FullVector contact(const MeasurementType& m) noexcept {
+    if constexpr (K > 0) {
+      FullVector f;
+      f << m.fe, m.me;
+      return f;
+    } else {
+      return m.fe;
+    }
+  }
+
+  // [J^(q, theta_k^); J_w(q)] on the pose, J^ otherwise.
+  FullJacobian jacobian(const typename Model::Workspace& ws, const KinParams& thk) const noexcept {
+    if constexpr (K > 0) {
+      FullJacobian J;
+      J << model_.jacobian(ws, thk), model_.angular_jacobian(ws);
+      return J;
+    } else {
+      return model_.jacobian(ws, thk);
+    }
+  }
+
+  // The pose's readings and reference within their bounds (the moment as a force), q_d a unit
+  // quaternion to 10 %.
+  bool rotational_inputs_valid(const MeasurementType& m, const Reference& ref) const noexcept {
+    if constexpr (K > 0) {
+      const MeasurementBounds<Scalar>& b = options_.bounds;
+      return detail::all_of(detail::within(m.me, b.fe), detail::valid_orientation(ref.q_d),
+                            detail::within(ref.w_d, b.qd), detail::within(ref.wd_d, b.qdd));
+    } else {
+      static_cast<void>(m);
+      static_cast<void>(ref);
+      return true;
+    }
+  }
+
   // The safe command when the law cannot be trusted (docs/reliability.md): zero torque without a
   // usable q or state; otherwise gravity compensation with the current estimates (clipped to the
   // limits), or zero if even that is not finite. The state is frozen either way.
@@ -501,18 +653,18 @@ class AdaptiveImpedanceController {
   // (J^T J + mu^2 I)^-1 J^T v with mu^2 = (1 - (c/eps)^2) (eps ||J||_F)^2, continuous at c = eps.
   // A redundant arm: the dynamically consistent J^# v = M0^-1 J^T (J M0^-1 J^T + mu^2 I)^-1 v,
   // mu^2 as above on the scale of J M0^-1 J^T.
-  JointVector inverse_times(const JacobianType& J, const JointMatrix& M0_inv, const TaskVector& v,
+  JointVector inverse_times(const FullJacobian& J, const JointMatrix& M0_inv, const FullVector& v,
                             ControlStatus& status) const {
     const Scalar F = J.squaredNorm();
-    const Scalar c = conditioning(J, F);
     const Scalar eps = options_.singularity;
-    if constexpr (N > M) {
-      const Matrix<Scalar, N, M> MJt = M0_inv * J.transpose();
-      Matrix<Scalar, M, M> A = J * MJt;
+    const Scalar c = conditioning(J, F, eps);
+    if constexpr (N > MT) {
+      const Matrix<Scalar, N, MT> MJt = M0_inv * J.transpose();
+      Matrix<Scalar, MT, MT> A = J * MJt;
       if (!(c >= eps)) {
         status = ControlStatus::singular_jacobian;
         const Scalar ratio = c / eps;
-        A.diagonal().array() += (Scalar(1) - ratio * ratio) * eps * eps * A.trace() / Scalar(M);
+        A.diagonal().array() += (Scalar(1) - ratio * ratio) * eps * eps * A.trace() / Scalar(MT);
       }
       return MJt * linalg::solve_symmetric(A, v);
     } else {
@@ -545,28 +697,38 @@ class AdaptiveImpedanceController {
 
   // N^T tau_n with N^T = I - J^T (J M0^-1 J^T)^-1 J M0^-1: the posture torque, with no task
   // acceleration under M0^ (damped like J^# near a singularity).
-  JointVector posture_torque(const JacobianType& J, const JointMatrix& M0_inv,
+  JointVector posture_torque(const FullJacobian& J, const JointMatrix& M0_inv,
                              const MeasurementType& m) const noexcept {
     const JointVector tau = -options_.posture_stiffness.cwiseProduct(m.q - options_.posture) -
                             options_.posture_damping.cwiseProduct(m.qd);
-    const Matrix<Scalar, N, M> MJt = M0_inv * J.transpose();
-    Matrix<Scalar, M, M> A = J * MJt;
+    const Matrix<Scalar, N, MT> MJt = M0_inv * J.transpose();
+    Matrix<Scalar, MT, MT> A = J * MJt;
     A.diagonal().array() += Scalar(1e-12) * A.trace() + std::numeric_limits<Scalar>::min();
     return tau - J.transpose() * linalg::solve_symmetric(A, MJt.transpose() * tau);
   }
 
   // |det J| / ||J||_F^2 for 2 x 2 (sigma1 sigma2 / (sigma1^2 + sigma2^2)); sigma_min / sigma_max
-  // otherwise, from the eigenvalues of J J^T.
-  static Scalar conditioning(const JacobianType& J, Scalar F) {
+  // otherwise, from the eigenvalues of G = J J^T. Only "at least eps" matters above eps, so a lower
+  // bound is tried first, lambda_min >= 1 / tr(G^-1) and lambda_max <= min(tr G, max row sum of
+  // |G|): when it clears eps it is returned, and the eigen-decomposition (the law's costliest step
+  // on a 6-row task, 30 % of it) is left for the near-singular states, where it is exact.
+  static Scalar conditioning(const FullJacobian& J, Scalar F, Scalar eps) {
     if (!(F > 0)) {
       return Scalar(0);
     }
-    if constexpr (N == 2 && M == 2) {
+    if constexpr (N == 2 && MT == 2) {
+      static_cast<void>(eps);
       return std::abs(J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0)) / F;
     } else {
-      const Vector<Scalar, M> l =
-          linalg::symmetric_eigenvalues(Matrix<Scalar, M, M>(J * J.transpose()));  // ascending
-      return l(M - 1) > 0 ? std::sqrt(std::max(l(0), Scalar(0)) / l(M - 1)) : Scalar(0);
+      const Matrix<Scalar, MT, MT> G = J * J.transpose();
+      const Scalar upper = std::min(F, G.cwiseAbs().rowwise().sum().maxCoeff());
+      const Scalar lower =
+          Scalar(1) / linalg::inverse_symmetric(G).trace();  // NaN or inf if singular
+      if (lower > 0 && lower >= eps * eps * upper) {
+        return std::sqrt(lower / upper);  // <= sigma_min / sigma_max, and >= eps
+      }
+      const Vector<Scalar, MT> l = linalg::symmetric_eigenvalues(G);  // ascending
+      return l(MT - 1) > 0 ? std::sqrt(std::max(l(0), Scalar(0)) / l(MT - 1)) : Scalar(0);
     }
   }
 
@@ -623,9 +785,12 @@ class AdaptiveImpedanceController {
     detail::require_all_finite(where, "posture_stiffness", o.posture_stiffness);
     detail::require_all_finite(where, "posture_damping", o.posture_damping);
     detail::require_all_finite(where, "posture", o.posture);
-    if (N == M &&
+    if (N == MT &&
         ((o.posture_stiffness.array() > 0).any() || (o.posture_damping.array() > 0).any())) {
-      detail::fail(where, ": the posture term needs a redundant arm (n = ", N, " > m = ", M, ")");
+      detail::fail(where, ": the posture term needs a redundant arm (n = ", N, " > m = ", MT, ")");
+    }
+    if constexpr (K > 0) {
+      validate_rotation(where);
     }
     if (!(o.loop_period == 0 || valid_period(o.loop_period))) {
       detail::fail(where, ": loop_period = ", o.loop_period, " must be 0 (not given) or in (0, ",
@@ -633,6 +798,30 @@ class AdaptiveImpedanceController {
     }
     check_box(where, "theta_d", o.theta_d_min, o.theta_d_max, theta_d0_);
     check_box(where, "theta_k", o.theta_k_min, o.theta_k_max, theta_k0_);
+  }
+
+  // The rotational gains: set, positive and finite; (12) on the rotational filter; K_D > M_d,
+  // which is what X > 0 of (31) needs of the rotational rows (Schur complement, as (20)).
+  void validate_rotation(const char* where) const {
+    const RotationalImpedanceGains<Scalar>& g = gains_.rotation;
+    const std::pair<const char*, Scalar> named[] = {{"rotation.M_d", g.M_d},
+                                                    {"rotation.B_d", g.B_d},
+                                                    {"rotation.K_d", g.K_d},
+                                                    {"rotation.K_P", g.K_P},
+                                                    {"rotation.K_D", g.K_D}};
+    for (const auto& [name, value] : named) {
+      detail::require_set(where, name, value);
+      detail::require_positive(where, name, value);
+    }
+    const Scalar bound = std::sqrt(Scalar(4) * g.K_d * g.M_d);
+    if (!(g.B_d >= bound)) {
+      detail::fail(where, ": condition (12) on the rotation fails: rotation.B_d = ", g.B_d,
+                   " < sqrt(4 * ", g.K_d, " * ", g.M_d, ") = ", bound);
+    }
+    if (!(g.K_D > g.M_d)) {
+      detail::fail(where, ": rotation.K_D = ", g.K_D, " must exceed rotation.M_d = ", g.M_d,
+                   " (X > 0 of (31), as (20))");
+    }
   }
 
   template <class V>
@@ -657,7 +846,12 @@ class AdaptiveImpedanceController {
   KinParams theta_k0_;
   AccelerationSource acceleration_;
   Options options_;
-  TaskVector inv_M_d_;
+  FullVector M_d_, B_d_, K_d_, inv_M_d_;  // (11)'s gains on every row of the task
 };
+
+/// The adaptive impedance law on the pose of the tool (position and orientation, m = 6): square on
+/// a 6-joint arm, redundant (with the posture term) on a 7-joint one.
+template <class Model, class Potential = PdPotential<typename Model::Scalar, Model::kTaskDim>>
+using AdaptivePoseImpedanceController = AdaptiveImpedanceController<Model, Potential, PoseTask>;
 
 }  // namespace ictl

@@ -12,6 +12,9 @@
 // position part is designed ((19), (22)/(24), the null-space bound) against T'_i = T_i - (M_R +
 // M_W) on each revolute joint, and then |u_i| < T_i for every state, as (16).
 //
+// R_d is the reference's q_d (PoseReference); like x_d it is a set point of the law: w_d and wd_d
+// are not used.
+//
 // Stability (x_d and R_d set points): V = V (29) + U_R(|e|), U_R(a) = int_0^a sigma_R(k_R r) dr.
 // With dR/dt = [w]x R and R_d constant, d|e|/dt = -(e / |e|) . w, so the power w . sigma_R e/|e| of
 // the rotational stiffness cancels dU_R/dt, and dV/dt is (29)'s minus sigma_W(k_W |w|) |w| <= 0
@@ -26,8 +29,7 @@
 #include <string>
 
 #include "ictl/controllers/saturating_stiffness.hpp"
-#include "ictl/core/rotation.hpp"
-#include "ictl/models/chain/description.hpp"  // detail::validate_rotation
+#include "ictl/core/pose.hpp"
 
 namespace ictl {
 
@@ -45,17 +47,16 @@ class SaturatingPoseStiffnessController {
   using JointVector = typename Position::JointVector;
   using TaskVector = typename Position::TaskVector;
   using State = typename Position::State;
-  using MeasurementType = typename Position::MeasurementType;
-  using Reference = typename Position::Reference;
+  using MeasurementType = PoseMeasurement<Scalar, N>;
+  using Reference = PoseReference<Scalar>;
   using Vec3 = Vector<Scalar, 3>;
   using Mat3 = Matrix<Scalar, 3, 3>;
 
-  /// The rotational part. R_d has no default (left unset, it is rejected); with k_R = k_W = 0 the
-  /// moment is zero and the command is the position law's.
+  /// The rotational gains, unset until given; with k_R = k_W = 0 the moment is zero and the
+  /// command is the position law's.
   struct RotationGains {
-    Mat3 R_d = Mat3::Constant(detail::unset<Scalar>());  ///< the orientation held (base frame)
-    Scalar K_R = detail::unset<Scalar>();                ///< k_R >= 0 [N m/rad]
-    Scalar K_W = detail::unset<Scalar>();                ///< k_W >= 0 [N m s/rad]
+    Scalar K_R = detail::unset<Scalar>();  ///< k_R >= 0 [N m/rad]
+    Scalar K_W = detail::unset<Scalar>();  ///< k_W >= 0 [N m s/rad]
   };
 
   struct Output : Position::Output {
@@ -67,10 +68,10 @@ class SaturatingPoseStiffnessController {
   /// \param gains    the position law's gains with the limits T_i of the whole command
   /// \param s_P      the position law's proportional saturations
   /// \param s_D      the position law's damping saturations
-  /// \param rotation R_d, k_R, k_W
+  /// \param rotation k_R, k_W
   /// \param s_R      the rotational stiffness's saturation (bound M_R on its moment's norm)
   /// \param s_W      the rotational damping's saturation (bound M_W)
-  /// \throws std::invalid_argument for an unset or invalid R_d, k_R or k_W, T_i <= M_R + M_W on a
+  /// \throws std::invalid_argument for an unset or invalid k_R or k_W, T_i <= M_R + M_W on a
   ///         revolute joint, or a position design that fails against T' (the message says which)
   SaturatingPoseStiffnessController(const Model& model, const typename Position::Gains& gains,
                                     const std::array<SatP, M>& s_P, const std::array<SatD, M>& s_D,
@@ -81,7 +82,8 @@ class SaturatingPoseStiffnessController {
         s_R_(s_R),
         s_W_(s_W) {
     constexpr const char* where = "ictl::SaturatingPoseStiffnessController";
-    detail::validate_rotation(std::string(where) + ": R_d (the orientation held)", rotation.R_d);
+    detail::require_set(where, "K_R", rotation.K_R);
+    detail::require_set(where, "K_W", rotation.K_W);
     detail::require_non_negative(where, "K_R", rotation.K_R);
     detail::require_non_negative(where, "K_W", rotation.K_W);
     detail::require_finite(where, "K_R", rotation.K_R);
@@ -106,7 +108,8 @@ class SaturatingPoseStiffnessController {
   State initial_state(const MeasurementType& m) const { return position_.initial_state(m); }
 
   /// The law. Never throws, never allocates; the command is finite and |u_i| <= T_i whatever the
-  /// inputs. A reading the position law refuses gives its safe command (within T').
+  /// inputs. A reading the position law refuses gives its safe command (within T'); so does a q_d
+  /// that is not a unit quaternion (to 10 %).
   Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
     const auto& model = position_.model();
     const typename Model::Workspace ws = model.workspace(m.q);  // shared with the position law
@@ -115,16 +118,16 @@ class SaturatingPoseStiffnessController {
     if (out.status != ControlStatus::ok) {
       return out;
     }
+    if (!detail::valid_orientation(ref.q_d)) {
+      return safe(ws, ControlStatus::invalid_measurement);
+    }
     const Matrix<Scalar, 3, N> Jw = model.angular_jacobian(ws);
-    out.e_R = orientation_error<Scalar>(rot_.R_d, model.orientation(ws));
+    out.e_R = orientation_error(ref.q_d, Eigen::Quaternion<Scalar>(model.orientation(ws)));
     const Vec3 w = Jw * m.qd;
     out.m_R = moment(out.e_R, w);
     const JointVector u = out.u + Jw.transpose() * out.m_R;
     if (!detail::all_of(detail::all_finite(out.m_R), detail::all_finite(u))) {
-      const JointVector g = model.gravity(ws);
-      out.u = detail::all_finite(g) ? clip(g) : JointVector::Zero();
-      out.status = ControlStatus::non_finite;
-      return out;
+      return safe(ws, ControlStatus::non_finite);
     }
     out.u = clip(u);
     return out;
@@ -161,11 +164,20 @@ class SaturatingPoseStiffnessController {
   template <class Row>
   void record(const Output& out, const State& s, Row& row) const {
     position_.record(out, s, row);
-    row.add("eR", out.e_R);
+    row.add("eo", out.e_R);
     row.add("mR", out.m_R);
   }
 
  private:
+  // Gravity compensation within the limits (zero if even that is not finite).
+  Output safe(const typename Model::Workspace& ws, ControlStatus status) const noexcept {
+    Output out;
+    const JointVector g = position_.model().gravity(ws);
+    out.u = detail::all_finite(g) ? clip(g) : JointVector::Zero();
+    out.status = status;
+    return out;
+  }
+
   // m = sigma_R(k_R |e|) e/|e| - sigma_W(k_W |w|) w/|w|: |m| <= M_R + M_W.
   Vec3 moment(const Vec3& e, const Vec3& w) const noexcept {
     Vec3 m = Vec3::Zero();

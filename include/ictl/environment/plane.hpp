@@ -5,12 +5,33 @@
 //   f_e = -k_e delta n = k_e n n^T (x - x_s),
 //
 // i.e. (8) with K_e = k_e n n^T and x_e = x_s; no force otherwise.
+//
+// Optionally (beyond [SS]) a tangential friction at the contact, regularised Coulomb plus viscous:
+// with v_t = (I - n n^T) xd the tool point's sliding velocity, f_n = k_e delta,
+//
+//   f_e += [mu f_n tanh(|v_t| / v_s) / |v_t| + c] v_t,
+//
+// the force the tool exerts on the surface along its sliding (the surface's on the tool opposes
+// it). It acts at the tool point, so on an arm whose tool point lies beyond the flange it pushes a
+// moment about the flange that tilts the tool. No static friction (tanh is zero at rest), so the
+// equilibrium (26) and the potential are the frictionless ones.
 #pragma once
+
+#include <cmath>
 
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 
 namespace ictl {
+
+/// Tangential friction of a contact: none by default.
+template <typename Scalar>
+struct ContactFriction {
+  Scalar mu = 0;          ///< Coulomb coefficient (>= 0)
+  Scalar viscous = 0;     ///< c [N s/m] (>= 0)
+  Scalar slip_speed = 0;  ///< v_s of the regularisation [m/s] (> 0 when mu > 0)
+  bool any() const { return mu > 0 || viscous > 0; }
+};
 
 template <typename Scalar, int M = 3>
 class PlaneSurface {
@@ -21,8 +42,24 @@ class PlaneSurface {
   /// \param normal    normal towards the free side (normalised here; must be non-zero)
   /// \param stiffness k_e [N/m] (> 0)
   PlaneSurface(const TaskVector& point, const TaskVector& normal, Scalar stiffness)
-      : point_(point), normal_(normal), stiffness_(stiffness) {
+      : PlaneSurface(point, normal, stiffness, ContactFriction<Scalar>()) {}
+
+  /// The same with a tangential friction.
+  /// \param point     a point x_s on the surface [m]
+  /// \param normal    normal towards the free side (normalised here; must be non-zero)
+  /// \param stiffness k_e [N/m] (> 0)
+  /// \param friction  mu, c, v_s (see the header)
+  PlaneSurface(const TaskVector& point, const TaskVector& normal, Scalar stiffness,
+               const ContactFriction<Scalar>& friction)
+      : point_(point), normal_(normal), stiffness_(stiffness), friction_(friction) {
     constexpr const char* where = "ictl::PlaneSurface";
+    detail::require_non_negative(where, "friction.mu", friction.mu);
+    detail::require_finite(where, "friction.mu", friction.mu);
+    detail::require_non_negative(where, "friction.viscous", friction.viscous);
+    detail::require_finite(where, "friction.viscous", friction.viscous);
+    if (friction.mu > 0) {
+      detail::require_positive(where, "friction.slip_speed", friction.slip_speed);
+    }
     detail::require_all_finite(where, "point", point);
     detail::require_all_finite(where, "normal", normal);
     detail::require_positive(where, "k_e", stiffness);
@@ -40,9 +77,26 @@ class PlaneSurface {
   /// Penetration depth delta (negative when free).
   Scalar penetration(const TaskVector& x) const { return normal_.dot(point_ - x); }
 
-  TaskVector force(const TaskVector& x, const TaskVector& /*xd*/) const {
+  const ContactFriction<Scalar>& friction() const { return friction_; }
+
+  TaskVector force(const TaskVector& x, const TaskVector& xd) const {
     const Scalar delta = penetration(x);
-    return delta > 0 ? TaskVector(-stiffness_ * delta * normal_) : TaskVector::Zero();
+    if (!(delta > 0)) {
+      return TaskVector::Zero();
+    }
+    const Scalar f_n = stiffness_ * delta;
+    TaskVector f = -f_n * normal_;
+    if (friction_.any()) {
+      const TaskVector v_t = xd - normal_ * normal_.dot(xd);
+      const Scalar s = v_t.norm();
+      const Scalar vs = friction_.slip_speed;
+      // tanh(s / v_s) / s, which is 1 / v_s at s = 0
+      const Scalar coulomb = friction_.mu > 0
+                                 ? (s > Scalar(1e-9) * vs ? std::tanh(s / vs) / s : Scalar(1) / vs)
+                                 : Scalar(0);
+      f += (friction_.mu * f_n * coulomb + friction_.viscous) * v_t;
+    }
+    return f;
   }
 
   Scalar potential(const TaskVector& x) const {
@@ -60,6 +114,7 @@ class PlaneSurface {
   TaskVector point_;
   TaskVector normal_;
   Scalar stiffness_;
+  ContactFriction<Scalar> friction_;
 };
 
 }  // namespace ictl

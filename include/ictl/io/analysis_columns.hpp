@@ -3,9 +3,41 @@
 // MuJoCo and Panda runs (and the Python module) so each is written once.
 #pragma once
 
+#include <type_traits>
+#include <utility>
+
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace ictl {
+
+namespace detail {
+// A pose law's reference (q_d).
+template <class R, class = void>
+struct is_pose_reference : std::false_type {};
+template <class R>
+struct is_pose_reference<R, std::void_t<decltype(std::declval<const R&>().q_d)>> : std::true_type {
+};
+}  // namespace detail
+
+/// The pose tasks' columns (CONVENTIONS "Pose tasks"): the tool frame's orientation qw..qz of the
+/// plant at the measured q; for a pose law's reference its target qdw..qdz and the contact moment
+/// me (the law's own eo is among its columns).
+template <class Row, class Plant, class MeasurementT, class ReferenceT>
+void add_pose_columns(Row& row, const Plant& plant, const MeasurementT& m, const ReferenceT& ref) {
+  const Eigen::Quaterniond q(plant.orientation(plant.workspace(m.q)));
+  row.add("qw", q.w());
+  row.add("qx", q.x());
+  row.add("qy", q.y());
+  row.add("qz", q.z());
+  if constexpr (detail::is_pose_reference<ReferenceT>::value) {
+    row.add("qdw", ref.q_d.w());
+    row.add("qdx", ref.q_d.x());
+    row.add("qdy", ref.q_d.y());
+    row.add("qdz", ref.q_d.z());
+    row.add("me", m.me);
+  }
+}
 
 /// [AI]: V of (31) with the plant's true parameters.
 template <class Row, class Law, class Output, class State, class DynParams, class KinParams>

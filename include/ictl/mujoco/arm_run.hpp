@@ -55,6 +55,7 @@ ArmSummary<N> run_arm(const Plant<N, M>& plant, const Truth& truth, const Law& l
         [&](const auto& sample) {
           row_sink(limited, sample);
           summary.add(limited, sample, environment);
+          ictl::detail::add_orientation(summary, truth, sample);
         });
   });
   return summary;

@@ -326,7 +326,7 @@ void run(const Plant<N, M>& plant, const Controller& controller, const Environme
     if (!m.q.allFinite() || !m.qd.allFinite()) {
       throw SimulationDiverged(t, 0);
     }
-    const typename Controller::MeasurementType measured = sensor.measure(m, sensor_state);
+    const typename Controller::MeasurementType measured = detail::read(sensor, m, sensor_state);
     const typename Controller::Reference ref = trajectory.at(t);
     const typename Controller::State before = state;
     const auto out = step(controller, measured, ref, state, period);

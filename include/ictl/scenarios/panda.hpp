@@ -12,11 +12,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "ictl/controllers/adaptive_impedance.hpp"
+#include "ictl/controllers/pose_stiffness.hpp"
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/controllers/rate_limit.hpp"
 #include "ictl/controllers/saturating_stiffness.hpp"
@@ -91,6 +93,14 @@ struct PandaStiffnessScenario {
   double duration = 0.0;
   double step = 1e-4;  ///< plant RK4 step [s]
 
+  /// The pose version (`_pose`): the law is the pose law holding the tool's orientation at q0
+  /// (perpendicular to the table), its position part designed against T - (M_R + M_W); the
+  /// table has a tangential friction at the tool tip.
+  bool pose = false;
+  double M_R = 1.5, M_W = 0.5;  ///< bounds of the rotational stiffness and damping [N m]
+  double K_R = 60, K_W = 4;     ///< k_R [N m/rad], k_W [N m s/rad]
+  ContactFriction<double> friction;
+
   bool sliding() const { return slide.norm() > 0; }
 };
 
@@ -111,13 +121,35 @@ inline PandaStiffnessScenario panda_stiffness_slide() {
   return s;
 }
 
+/// The pose versions: the press and the slide with the tool held perpendicular to the table, and
+/// a friction at the tip (mu = 0.3 regularised over 5 mm/s, 5 N s/m viscous) that pushes a moment
+/// about the flange while sliding.
+inline PandaStiffnessScenario pose_version(PandaStiffnessScenario s) {
+  s.name += "_pose";
+  s.pose = true;
+  s.friction.mu = 0.3;
+  s.friction.viscous = 5;
+  s.friction.slip_speed = 0.005;
+  return s;
+}
+inline PandaStiffnessScenario panda_stiffness_press_pose() {
+  return pose_version(panda_stiffness_press());
+}
+inline PandaStiffnessScenario panda_stiffness_slide_pose() {
+  return pose_version(panda_stiffness_slide());
+}
+
 /// Everything a run of scenario s needs, built from the models: the plant, the law (with its
-/// design from the envelope), the table and the reference.
+/// design from the envelope), the table and the reference; for a pose scenario also the pose law
+/// (designed against T - (M_R + M_W)) and the pose reference. `law` is the position law of the
+/// same scene either way (the side-by-side of the tilt).
 struct PandaStiffnessSetup {
   using Sat = LinearTanhSaturation<double>;
   using SatD = HardSaturation<double>;
   using Law = SaturatingStiffnessController<PandaChain, Sat, SatD>;
+  using PoseLaw = SaturatingPoseStiffnessController<PandaChain, Sat, SatD>;
   using Path = PiecewiseLinearPath<double, 3>;
+  using PosePath = HeldOrientation<double, Path>;
 
   PandaChain plant;
   StiffnessEnvelope<double, 7, 3> envelope;
@@ -125,6 +157,9 @@ struct PandaStiffnessSetup {
   PlaneSurface<double, 3> table;
   Path path;
   Eigen::Vector3d x_press;
+  std::optional<StiffnessEnvelope<double, 7, 3>> pose_envelope;
+  std::optional<PoseLaw> pose_law;
+  std::optional<PosePath> pose_path;
 
   static PandaStiffnessSetup make(const PandaStiffnessScenario& s, const PandaModels& m) {
     if (!(s.bound_scale > 0)) {
@@ -156,12 +191,35 @@ struct PandaStiffnessSetup {
       times = {s.settle, s.slide_time, s.slide_time};
       points = {press, press + s.slide, press};
     }
-    return PandaStiffnessSetup{plant,
-                               env,
-                               Law(plant, g, sp, sd),
-                               PlaneSurface<double, 3>(surface, Eigen::Vector3d::UnitZ(), s.k_e),
-                               Path(press, points, times),
-                               press};
+    PandaStiffnessSetup setup{
+        plant,
+        env,
+        Law(plant, g, sp, sd),
+        PlaneSurface<double, 3>(surface, Eigen::Vector3d::UnitZ(), s.k_e, s.friction),
+        Path(press, points, times),
+        press,
+        std::nullopt,
+        std::nullopt,
+        std::nullopt};
+    if (s.pose) {
+      // The position part's envelope against T' = T - (M_R + M_W) (every Panda joint revolute).
+      const Vector<double, 7> T1 = T - Vector<double, 7>::Constant(s.M_R + s.M_W);
+      const auto env1 = stiffness_envelope<double, 7, 3>(
+          T1, plant.gravity_bound(), plant.jacobian_bound(), StiffnessForm::sp_sd, s.weights,
+          Eigen::Vector3d::Constant(s.split), s.epsilon, s.null_bound);
+      const Eigen::Vector3d P1 = s.bound_scale * env1.M_P, D1 = s.bound_scale * env1.M_D;
+      const std::array<Sat, 3> sp1 = {Sat(0.9 * P1(0), P1(0)), Sat(0.9 * P1(1), P1(1)),
+                                      Sat(0.9 * P1(2), P1(2))};
+      const std::array<SatD, 3> sd1 = {SatD(D1(0)), SatD(D1(1)), SatD(D1(2))};
+      typename PoseLaw::RotationGains r;
+      r.K_R = s.K_R;
+      r.K_W = s.K_W;
+      setup.pose_envelope = env1;
+      setup.pose_law.emplace(plant, g, sp1, sd1, r, Sat(0.9 * s.M_R, s.M_R), SatD(s.M_W));
+      setup.pose_path.emplace(setup.path,
+                              Eigen::Quaterniond(plant.orientation(plant.workspace(s.q0))));
+    }
+    return setup;
   }
 };
 

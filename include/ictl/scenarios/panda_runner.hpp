@@ -54,6 +54,10 @@ struct PandaStiffnessSummary {
   double V_rise = 0;  ///< largest increase of V (29) between samples (press only)
   Vec3 x_end = Vec3::Zero();
   double error_tail = 0;  ///< largest |x - x*| over the last second (the arm at rest) [m]
+  /// The tool's tilt: the angle of its axis from where it pointed at the start (perpendicular to
+  /// the table) [rad], max over the run and at the end; the pose law holds it, the position law
+  /// leaves it to the null-space term.
+  double tilt_max = 0, tilt_end = 0;
   /// Static accuracy against the Panda's Coulomb friction where the arm ended: the free-space dead
   /// band per axis [m] and the residual bound [N].
   Vec3 dead_band_end = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -61,18 +65,25 @@ struct PandaStiffnessSummary {
   std::size_t rows = 0;
   RunEnd end;
 
+  /// The summary of the scenario's law: the pose law for a pose scenario (its position part's
+  /// design, the rotational bound in the margin), the position law otherwise.
   PandaStiffnessSummary(const PandaStiffnessScenario& s, const PandaStiffnessSetup& setup)
       : s_(&s) {
-    const auto& d = setup.law.design();
+    const bool pose = s.pose && setup.pose_law;
+    const auto& d = pose ? setup.pose_law->design() : setup.law.design();
     demand = d.demand;
     u_M = d.u_M;
     const auto& B_g = setup.plant.gravity_bound();
     const auto& B_J = setup.plant.jacobian_bound();
+    const double rotational = pose ? setup.pose_law->rotational_bound() : 0.0;
     guaranteed_margin =
-        (torque.T - B_g - B_J * demand - Vector<double, 7>::Constant(s.null_bound)).minCoeff();
-    M_P = s.bound_scale * setup.envelope.M_P;
-    M_D = s.bound_scale * setup.envelope.M_D;
-    x_star = setup.x_press + setup.law.equilibrium(setup.table, setup.x_press);
+        (torque.T - B_g - B_J * demand - Vector<double, 7>::Constant(s.null_bound + rotational))
+            .minCoeff();
+    const auto& envelope = pose ? *setup.pose_envelope : setup.envelope;
+    M_P = s.bound_scale * envelope.M_P;
+    M_D = s.bound_scale * envelope.M_D;
+    x_star = setup.x_press + (pose ? setup.pose_law->equilibrium(setup.table, setup.x_press)
+                                   : setup.law.equilibrium(setup.table, setup.x_press));
     fe_star = setup.table.force(x_star, Vec3::Zero()).norm();
   }
 
@@ -98,6 +109,12 @@ struct PandaStiffnessSummary {
     fe_end = fe;
     qd_end = sig.measurement.qd.norm();
     x_end = sig.measurement.x;
+    const Vec3 z = setup.plant.orientation(setup.plant.workspace(sig.measurement.q)).col(2);
+    if (rows == 1) {
+      z0_ = z;
+    }
+    tilt_end = std::atan2(z0_.cross(z).norm(), z0_.dot(z));
+    tilt_max = std::max(tilt_max, tilt_end);
     if (sig.t >= s_->duration - 1.0) {
       error_tail = std::max(error_tail, (x_end - x_star).norm());
     }
@@ -111,6 +128,7 @@ struct PandaStiffnessSummary {
  private:
   const PandaStiffnessScenario* s_;
   double V_prev_ = std::numeric_limits<double>::quiet_NaN();
+  Vec3 z0_ = Vec3::UnitZ();
 };
 
 /// The summary of a Panda [AI] run.
@@ -201,6 +219,24 @@ PandaStiffnessSummary run_panda_stiffness(const PandaStiffnessScenario& s,
       [&](auto&& observe) {
         run_panda(kind, setup.plant, setup.law, setup.table, setup.path, s.q0, s.duration, observe,
                   sensor_model<7, 3>(sensor));
+      },
+      row_sink);
+}
+
+/// The pose law of a pose scenario in the library's simulator, with its summary.
+template <class RowSink>
+PandaStiffnessSummary run_panda_stiffness_pose(const PandaStiffnessScenario& s,
+                                               const PandaStiffnessSetup& setup, PandaLoop kind,
+                                               const SensorLevels& sensor, RowSink&& row_sink) {
+  if (!setup.pose_law) {
+    ictl::detail::fail("ictl::scenarios::run_panda_stiffness_pose: ", s.name,
+                       " is not a pose scenario");
+  }
+  return summarize_panda<PandaStiffnessSummary>(
+      s, setup,
+      [&](auto&& observe) {
+        run_panda(kind, setup.plant, *setup.pose_law, setup.table, *setup.pose_path, s.q0,
+                  s.duration, observe, sensor_model<7, 3>(sensor));
       },
       row_sink);
 }

@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "ictl/controllers/rate_limit.hpp"
+#include "ictl/core/pose.hpp"
 #include "ictl/core/validate.hpp"
 #include "ictl/io/analysis_columns.hpp"
 #include "ictl/io/record.hpp"
@@ -115,6 +116,14 @@ decltype(auto) law_state(const State& s) {
   }
 }
 
+// A plant with a tool frame (ChainModel's orientation(ws)).
+template <class P, class = void>
+struct has_orientation : std::false_type {};
+template <class P>
+struct has_orientation<
+    P, std::void_t<decltype(std::declval<const P&>().orientation(std::declval<const P&>().workspace(
+           std::declval<typename P::JointVector>())))>> : std::true_type {};
+
 template <class Sig, class = void>
 struct has_measured : std::false_type {};
 template <class Sig>
@@ -123,7 +132,9 @@ struct has_measured<Sig, std::void_t<decltype(std::declval<const Sig&>().measure
 
 }  // namespace detail
 
-/// One logged row of an arm run: the contract's and the controller's columns; what the controller
+/// One logged row of an arm run: the contract's and the controller's columns; the tool frame's
+/// orientation qw..qz (a plant with one), and for a pose law its target qdw..qdz and the contact
+/// moment me (CONVENTIONS "Pose tasks"; the law's eo is among its own columns); what the controller
 /// read (qm, dqm, xm, fem) when a sensor model is on; then the law's: V of (29), fd of (26) and the
 /// limits for the stiffness law, V of (31) with the plant's true parameters for the adaptive law.
 template <class Row, class Controller, class Sig, class Environment, class Plant>
@@ -133,6 +144,9 @@ void record_arm_row(Row& row, const Controller& controller, const Sig& sig, cons
   const Law& law = law_of(controller);
   record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau, controller,
                  sig.controller_state);
+  if constexpr (detail::has_orientation<Plant>::value) {
+    add_pose_columns(row, truth, sig.measurement, sig.reference);
+  }
   if constexpr (detail::has_measured<Sig>::value) {
     if (sensor_on) {
       row.add("qm", sig.measured.q);
@@ -175,6 +189,11 @@ struct ArmSummary {
   double fe_star = nan, residual = nan;
   /// Adaptive law: the estimates at the end.
   Eigen::VectorXd theta_d_end, theta_k_end;
+  /// The tool's tilt (a plant with a tool frame) [rad]: the angle of its z axis from where it
+  /// pointed at the start, max over the run, max over the last second, at the end; and a pose
+  /// law's orientation error |e| (max, end).
+  double tilt_max = nan, tilt_tail = nan, tilt_end = nan;
+  double angle_max = nan, angle_end = nan;
   RunEnd end;
 
   ArmSummary(const JointVector& limits, double duration) : T(limits), duration_(duration) {
@@ -218,6 +237,11 @@ struct ArmSummary {
               sig.output.status == ControlStatus::non_finite ||
               sig.output.status == ControlStatus::invalid_period;
     damped += sig.output.status == ControlStatus::singular_jacobian;
+    if constexpr (detail::is_pose_reference<std::decay_t<decltype(sig.reference)>>::value) {
+      const double a = sig.output.e_R.norm();
+      angle_max = std::isnan(angle_max) ? a : std::max(angle_max, a);
+      angle_end = a;
+    }
     if constexpr (detail::is_stiffness_law<Law>::value) {
       growth.name = "|x_d - x|";
       growth.add(sig.t, e);
@@ -231,6 +255,21 @@ struct ArmSummary {
       const auto s = detail::law_state<Law>(sig.controller_state);
       theta_d_end = s.theta_d_hat();
       theta_k_end = s.theta_k_hat();
+    }
+  }
+
+  /// The tool frame's orientation R at time t (run_arm passes the plant's at every sample).
+  void orientation(double t, const Matrix<double, 3, 3>& R) {
+    const Eigen::Vector3d z = R.col(2);
+    if (std::isnan(tilt_max)) {
+      z0_ = z;
+      tilt_max = tilt_tail = 0;
+    }
+    const double a = std::atan2(z0_.cross(z).norm(), z0_.dot(z));
+    tilt_max = std::max(tilt_max, a);
+    tilt_end = a;
+    if (t >= duration_ - 1.0 - 1e-9) {
+      tilt_tail = std::max(tilt_tail, a);
     }
   }
 
@@ -249,6 +288,16 @@ struct ArmSummary {
                     residual);
       r += buf;
     }
+    if (!std::isnan(tilt_max)) {
+      std::snprintf(buf, sizeof buf, "; the tool tilts up to %.3g deg (last second %.3g deg)",
+                    tilt_max * 180 / M_PI, tilt_tail * 180 / M_PI);
+      r += buf;
+    }
+    if (!std::isnan(angle_max)) {
+      std::snprintf(buf, sizeof buf, "; |e| up to %.3g deg, %.3g deg at the end",
+                    angle_max * 180 / M_PI, angle_end * 180 / M_PI);
+      r += buf;
+    }
     r += "; " + rate.report() + "; " + growth.report();
     if (end.diverged) {
       r += "; " + end.what;
@@ -258,6 +307,7 @@ struct ArmSummary {
 
  private:
   double duration_;
+  Eigen::Vector3d z0_ = Eigen::Vector3d::UnitZ();
   double sq_ = 0, fe_sum_ = 0;
   std::size_t tail_rows_ = 0;
 };
@@ -274,6 +324,13 @@ Vector<double, N> effective_rate(const ArmRunSettings<N, M>& s, const Vector<dou
     }
   }
   return r;
+}
+
+template <int N, class Plant, class Sig>
+void add_orientation(ArmSummary<N>& summary, const Plant& plant, const Sig& sig) {
+  if constexpr (has_orientation<Plant>::value) {
+    summary.orientation(sig.t, plant.orientation(plant.workspace(sig.measurement.q)));
+  }
 }
 
 template <class S, class F>
@@ -348,6 +405,7 @@ ArmSummary<Law::N> run_arm(const Plant& plant, const Law& law, const Environment
     run_arm_loop(plant, law, environment, reference, s, [&](const auto& c, const auto& sig) {
       row_sink(c, sig);
       summary.add(c, sig, environment);
+      detail::add_orientation(summary, plant, sig);
     });
   });
   return summary;

@@ -20,6 +20,25 @@ template <class S, class = void>
 struct has_component_names : std::false_type {};
 template <class S>
 struct has_component_names<S, std::void_t<decltype(S::name(0))>> : std::true_type {};
+
+// The controller's reading and reference types (a pose law's carry the rotational half), or the
+// position task's for a controller that does not name them.
+template <class C, class Default, class = void>
+struct measurement_of {
+  using type = Default;
+};
+template <class C, class Default>
+struct measurement_of<C, Default, std::void_t<typename C::MeasurementType>> {
+  using type = typename C::MeasurementType;
+};
+template <class C, class Default, class = void>
+struct reference_of {
+  using type = Default;
+};
+template <class C, class Default>
+struct reference_of<C, Default, std::void_t<typename C::Reference>> {
+  using type = typename C::Reference;
+};
 }  // namespace detail
 
 template <class Model, class Controller, class Environment, class Trajectory>
@@ -36,8 +55,11 @@ class ClosedLoop {
   using State = Vector<Scalar, kStateSize>;
   using ControllerState = typename Controller::State;
   using ControllerOutput = typename Controller::Output;
-  using MeasurementType = Measurement<Scalar, N, M>;
-  using Reference = TaskReference<Scalar, M>;
+  /// The controller's (a pose law's reading has the contact moment m_e: zero here, the
+  /// environments' contacts act at the tool point).
+  using MeasurementType =
+      typename detail::measurement_of<Controller, Measurement<Scalar, N, M>>::type;
+  using Reference = typename detail::reference_of<Controller, TaskReference<Scalar, M>>::type;
 
   struct Options {
     /// Actuator limits T_i: tau_i = T_i sat(u_i / T_i). Infinite (the default) means no clipping.

@@ -7,7 +7,9 @@
 //   MeasurementType measure(const MeasurementType& truth, State& state) const noexcept;
 //
 // with MeasurementType = ictl::Measurement<Scalar, N, M>. The continuous formulation (ClosedLoop +
-// simulate) has no ticks and measures exactly, as the papers' analyses assume.
+// simulate) has no ticks and measures exactly, as the papers' analyses assume. A pose law's
+// reading (ictl::PoseMeasurement) goes through the model as its position part; the contact
+// moment is passed as it is (detail::read).
 #pragma once
 
 #include <array>
@@ -18,6 +20,20 @@
 #include "ictl/core/validate.hpp"
 
 namespace ictl {
+
+namespace detail {
+
+/// What a controller reads through `sensor`: the model applied to the position task's part of the
+/// truth, any further fields of the controller's reading (a pose law's moment) as they are.
+template <class Sensor, class Reading, class State>
+Reading read(const Sensor& sensor, const Reading& truth, State& state) noexcept {
+  using Base = typename Sensor::MeasurementType;
+  Reading m = truth;
+  static_cast<Base&>(m) = sensor.measure(static_cast<const Base&>(truth), state);
+  return m;
+}
+
+}  // namespace detail
 
 /// The plant as it is: the default of every runner.
 template <typename Scalar, int N, int M>

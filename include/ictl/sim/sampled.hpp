@@ -62,7 +62,7 @@ typename Loop::State simulate_sampled(const Loop& loop, const typename Loop::Sta
     const JointVector q = X.template head<N>(), qd = X.template segment<N>(N);
     detail::check_state(loop, X, t, grid_settings.divergence_bound);
     const auto truth = loop.measure(q, qd);
-    const auto measured = sensor.measure(truth, sensor_state);
+    const auto measured = detail::read(sensor, truth, sensor_state);
     const auto ref = loop.trajectory().at(t);
     const auto before = c;
     const auto out = step(loop.controller(), measured, ref, c, s.period);
