@@ -173,29 +173,40 @@ void run_stiffness(const sc::PandaStiffnessScenario& s, const sc::PandaModels& m
 }
 
 void run_impedance(const sc::PandaImpedanceScenario& s, const sc::PandaModels& models, Runner r,
-                   const Paths& paths) {
+                   const Paths& paths, const std::string& name) {
   const sc::PandaImpedanceSetup setup = sc::PandaImpedanceSetup::make(s, models);
-  const std::string path = csv_path(paths, s.name, r);
+  const std::string path = csv_path(paths, name, r);
   ictl::CsvWriter csv(path);
   const auto sum = sc::summarize_panda<sc::PandaImpedanceSummary>(
       s, setup,
       [&](auto&& observe) {
-        run(r, setup.plant, setup.law, setup.wall, setup.circle, s.q0, s.duration, paths, observe);
+        if (s.pose) {
+          run(r, setup.plant, *setup.pose_law, setup.wall, *setup.pose_circle, s.q0, s.duration,
+              paths, observe);
+        } else {
+          run(r, setup.plant, setup.law, setup.wall, setup.circle, s.q0, s.duration, paths,
+              observe);
+        }
       },
       [&](const auto& ctrl, const auto& sig) {
-        using Law = sc::PandaImpedanceSetup::Law;
-        const Law::State st = sig.controller_state.template head<Law::kStateSize>();
+        using Law = std::decay_t<decltype(sc::law_of(ctrl))>;
+        const typename Law::State st = sig.controller_state.template head<Law::kStateSize>();
         auto& row = csv.begin_row();
         ictl::record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau, ctrl,
                              sig.controller_state);
         ictl::add_impedance_columns(row, sc::law_of(ctrl), sig.output, st,
                                     setup.plant.dynamic_parameters(),
                                     setup.plant.kinematic_parameters());
+        ictl::add_pose_columns(row, setup.plant, sig.measurement, sig.reference);
         csv.end_row();
       });
   check_end(sum.end);
   csv.close();
-  std::printf("%s%s: %.1f s, %s\n", s.name.c_str(), suffix(r), s.duration, describe(r));
+  std::printf("%s%s: %.1f s, %s\n", name.c_str(), suffix(r), s.duration, describe(r));
+  std::printf(
+      "  the tool's tilt from its start orientation: up to %.3g deg, %.3g deg at the end%s\n",
+      sum.tilt_max * 180 / M_PI, sum.tilt_end * 180 / M_PI,
+      s.pose ? " (the pose law holds it)" : "");
   std::printf(
       "  plant: the Panda holding a %.3g m tool with a payload, %.4g kg on link 7 in all "
       "(panda_tool.urdf); the law knows the bare arm and a %.3g m tool\n",
@@ -233,7 +244,8 @@ int main(int argc, char** argv) try {
     } else if (a == "-h" || a == "--help") {
       std::cout << "usage: ictl_reproduce_panda [--out DIR] [--urdf DIR] [--mjcf DIR] [all | "
                    "panda_stiffness_press | panda_stiffness_slide | panda_impedance_tool | "
-                   "panda_stiffness_press_pose | panda_stiffness_slide_pose...]\n";
+                   "panda_stiffness_press_pose | panda_stiffness_slide_pose | "
+                   "panda_impedance_tool_pose...]\n";
       return 0;
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "ictl_reproduce_panda: unknown option " << a << " (--help)\n";
@@ -243,8 +255,9 @@ int main(int argc, char** argv) try {
     }
   }
   if (names.empty() || names == std::vector<std::string>{"all"}) {
-    names = {"panda_stiffness_press", "panda_stiffness_slide", "panda_impedance_tool",
-             "panda_stiffness_press_pose", "panda_stiffness_slide_pose"};
+    names = {"panda_stiffness_press",      "panda_stiffness_slide",
+             "panda_impedance_tool",       "panda_stiffness_press_pose",
+             "panda_stiffness_slide_pose", "panda_impedance_tool_pose"};
   }
   const sc::PandaModels models{
       ictl::urdf::load_chain(paths.urdf + "/panda.urdf", "panda_link0", "panda_link8"),
@@ -271,7 +284,9 @@ int main(int argc, char** argv) try {
           run_stiffness(position, models, r, paths, n + "_position_law");
         }
       } else if (n == "panda_impedance_tool") {
-        run_impedance(sc::PandaImpedanceScenario(), models, r, paths);
+        run_impedance(sc::PandaImpedanceScenario(), models, r, paths, n);
+      } else if (n == "panda_impedance_tool_pose") {
+        run_impedance(sc::panda_impedance_tool_pose(), models, r, paths, n);
       } else {
         std::cerr << "ictl_reproduce_panda: unknown scenario " << n << "\n";
         return 2;

@@ -97,6 +97,16 @@ for v in "" _1khz _mujoco; do
           "$results/panda_stiffness_${scene}_pose_position_law.csv"
     fi
   done
+  if [[ -f "$results/panda_impedance_tool_pose$v.csv" ]]; then
+    fig panda_impedance_tool_pose$v.png panda_impedance.gp panda_impedance_tool_pose$v.csv \
+        "Panda, [AI] law on the pose (orientation held), tool and payload unknown$where" \
+        0.107 0.1 2.035522
+    if [[ -f "$results/panda_impedance_tool$v.csv" ]]; then
+      fig panda_impedance_tool_pose_tilt$v.png panda_tilt.gp panda_impedance_tool_pose$v.csv \
+          "Panda, [AI] law: the tool's tilt on the circle, pose law and position law$where" \
+          "$results/panda_impedance_tool$v.csv"
+    fi
+  fi
   if [[ -f "$results/panda_impedance_tool$v.csv" ]]; then
     # link 7 to flange 0.107 m; the tool 0.1 m; link 7 with tool and payload 2.0355 kg
     fig panda_impedance_tool$v.png panda_impedance.gp panda_impedance_tool$v.csv \

@@ -185,6 +185,32 @@ TEST(PandaScenarios, ThePoseLawHoldsTheToolUprightWhileSlidingWithFriction) {
   EXPECT_LE(pose.torque.rate.worst, 1000 * (1 + 1e-9));
 }
 
+// The unknown tool with its orientation held (the adaptive law on the pose), 1 kHz: the tool stays
+// within a degree of its start orientation (the position law lets it turn by 19 degrees on the
+// same circle), the command within the limits and the rate limit. With the orientation held the
+// tool length is unobservable in free motion: its velocity regressor is w x (R e_z), zero while
+// w = 0, so the estimate stays at the guess; a fact of the task, held here so the docs' reading of
+// it stays true.
+TEST(PandaScenarios, ThePoseLawHoldsTheUnknownToolsOrientationOnTheCircle) {
+  const sc::PandaImpedanceScenario s = sc::panda_impedance_tool_pose();
+  const auto setup = sc::PandaImpedanceSetup::make(s, models());
+  const auto sum = sc::run_panda_impedance(s, setup, sc::PandaLoop::sampled, sc::SensorLevels(),
+                                           [](const auto&, const auto&) {});
+  std::printf(
+      "pose impedance, 1 kHz: tilt up to %.3g deg; last free turn error %.3g mm; tool %.5f m "
+      "(true %.4f, guess %.3f); link 7 mass %.4g kg (true %.4g); margin %.3g N m; rate %.4g "
+      "N m/s; M^ indefinite in %zu samples\n",
+      sum.tilt_max * 180 / M_PI, 1e3 * sum.free_err, sum.tool_free, sum.tool_true, s.tool_guess,
+      sum.mass_end, sum.mass_true, sum.torque.margin, sum.torque.rate.worst, sum.indefinite);
+  EXPECT_FALSE(sum.end.diverged);
+  EXPECT_LT(sum.tilt_max, M_PI / 180);             // measured 0.386 degrees
+  EXPECT_LT(sum.free_err, 2e-3);                   // measured 1.03 mm
+  EXPECT_NEAR(sum.tool_free, s.tool_guess, 1e-3);  // measured 0.4 mm from the guess
+  EXPECT_GT(sum.torque.margin, 0.0);
+  EXPECT_EQ(sum.torque.clipped, 0U);
+  EXPECT_LE(sum.torque.rate.worst, 1000 * (1 + 1e-9));
+}
+
 #ifdef ICTL_HAVE_MUJOCO
 TEST(PandaScenarios, MuJoCoAndTheBuiltInPlantAgree) {
   // The press on MuJoCo (panda_tool.xml, the same friction) against the built-in plant, both in

@@ -211,8 +211,9 @@ void bind_panda(py::module_& m) {
           return sc::run_panda_impedance(
               s, setup, kind, levels, [&](const auto& ctrl, const auto& sig) {
                 if (columns) {
-                  using Law = sc::PandaImpedanceSetup::Law;
-                  const Law::State st = sig.controller_state.template head<Law::kStateSize>();
+                  using Law = std::decay_t<decltype(sc::law_of(ctrl))>;
+                  const typename Law::State st =
+                      sig.controller_state.template head<Law::kStateSize>();
                   auto& row = table.begin_row();
                   record_columns(row, sig.t, sig.measurement, sig.reference, sig.output, sig.tau,
                                  ctrl, sig.controller_state);

@@ -278,15 +278,34 @@ struct PandaImpedanceScenario {
   double gamma = 16, payload_mass = 1.5, payload_reach = 0.15;
   /// The null-space posture term towards q0.
   double posture_stiffness = 10, posture_damping = 3;
+  /// The pose version (`_pose`): the tool's orientation at q0 held along the circle by the pose
+  /// law, with its rotational impedance and gains (the same bandwidths as the position rows:
+  /// k_PR / m_dR = K_P / M_d, k_DR / m_dR = K_D / M_d).
+  bool pose = false;
+  double M_dR = 0.05, B_dR = 1.5, K_dR = 5, K_DR = 10, K_PR = 75;
 };
 
+/// The unknown tool with the tool's orientation held along the circle and on the wall.
+inline PandaImpedanceScenario panda_impedance_tool_pose() {
+  PandaImpedanceScenario s;
+  s.name = "panda_impedance_tool_pose";
+  s.pose = true;
+  return s;
+}
+
+/// Everything a run of scenario s needs; for a pose scenario also the pose law (the same gains on
+/// the position rows) and the circle with the orientation held.
 struct PandaImpedanceSetup {
   using Law = AdaptiveImpedanceController<PandaChain>;
+  using PoseLaw = AdaptivePoseImpedanceController<PandaChain>;
+  using PoseCircle = HeldOrientation<double, ShiftingCircle>;
   PandaChain plant;
   PandaChain model;  ///< what the law knows: the bare arm
   Law law;
   PlaneSurface<double, 3> wall;
   ShiftingCircle circle;
+  std::optional<PoseLaw> pose_law;
+  std::optional<PoseCircle> pose_circle;
 
   static PandaImpedanceSetup make(const PandaImpedanceScenario& s, const PandaModels& m) {
     const PandaChain plant = panda_plant(m);
@@ -338,10 +357,23 @@ struct PandaImpedanceSetup {
     c.ramp = s.ramp;
     const PlaneSurface<double, 3> wall(x0 + Eigen::Vector3d(s.wall_gap, 0, 0),
                                        -Eigen::Vector3d::UnitX(), s.k_e);
-    return PandaImpedanceSetup{plant, model,
-                               Law(model, PdPotential<double, 3>(Eigen::Vector3d::Constant(s.K_P)),
-                                   g, th, theta_k0, AccelerationSource::filtered, o),
-                               wall, c};
+    const PdPotential<double, 3> U(Eigen::Vector3d::Constant(s.K_P));
+    PandaImpedanceSetup setup{
+        plant,       model, Law(model, U, g, th, theta_k0, AccelerationSource::filtered, o),
+        wall,        c,     std::nullopt,
+        std::nullopt};
+    if (s.pose) {
+      typename PoseLaw::Gains pg;
+      static_cast<typename Law::Gains&>(pg) = g;
+      pg.rotation.M_d = s.M_dR;
+      pg.rotation.B_d = s.B_dR;
+      pg.rotation.K_d = s.K_dR;
+      pg.rotation.K_D = s.K_DR;
+      pg.rotation.K_P = s.K_PR;
+      setup.pose_law.emplace(model, U, pg, th, theta_k0, AccelerationSource::filtered, o);
+      setup.pose_circle.emplace(c, Eigen::Quaterniond(plant.orientation(plant.workspace(s.q0))));
+    }
+    return setup;
   }
 };
 

@@ -141,6 +141,9 @@ struct PandaImpedanceSummary {
   /// end.
   double tool_free = 0, tool_low = std::numeric_limits<double>::infinity(), tool_end = 0;
   double mass_free = 0, mass_end = 0;
+  /// The tool's tilt from its orientation at the start [rad], max and at the end (the pose law
+  /// holds it; the position law leaves it to the posture term).
+  double tilt_max = 0, tilt_end = 0;
   std::size_t rows = 0, indefinite = 0, damped = 0;
   ErrorGrowth growth;  ///< of |xi~|
   RunEnd end;
@@ -154,9 +157,16 @@ struct PandaImpedanceSummary {
   }
 
   template <class Controller, class Sig>
-  void add(const Controller&, const Sig& sig, const PandaImpedanceSetup&) {
-    using Law = PandaImpedanceSetup::Law;
-    const Law::State st = sig.controller_state.template head<Law::kStateSize>();
+  void add(const Controller& ctrl, const Sig& sig, const PandaImpedanceSetup& setup) {
+    using Law = std::decay_t<decltype(law_of(ctrl))>;
+    const typename Law::State st = sig.controller_state.template head<Law::kStateSize>();
+    const Eigen::Vector3d z =
+        setup.plant.orientation(setup.plant.workspace(sig.measurement.q)).col(2);
+    if (rows == 0) {
+      z0_ = z;
+    }
+    tilt_end = std::atan2(z0_.cross(z).norm(), z0_.dot(z));
+    tilt_max = std::max(tilt_max, tilt_end);
     const double period = 2 * M_PI / s_->omega;
     ++rows;
     torque.add(sig.t, sig.output.u);
@@ -186,6 +196,7 @@ struct PandaImpedanceSummary {
  private:
   const PandaImpedanceScenario* s_;
   double flange_;
+  Eigen::Vector3d z0_ = Eigen::Vector3d::UnitZ();
 };
 
 /// Runs a Panda scenario's setup through `runner` (a callable taking the observer(controller,
@@ -249,8 +260,13 @@ PandaImpedanceSummary run_panda_impedance(const PandaImpedanceScenario& s,
   return summarize_panda<PandaImpedanceSummary>(
       s, setup,
       [&](auto&& observe) {
-        run_panda(kind, setup.plant, setup.law, setup.wall, setup.circle, s.q0, s.duration, observe,
-                  sensor_model<7, 3>(sensor));
+        if (s.pose) {
+          run_panda(kind, setup.plant, *setup.pose_law, setup.wall, *setup.pose_circle, s.q0,
+                    s.duration, observe, sensor_model<7, 3>(sensor));
+        } else {
+          run_panda(kind, setup.plant, setup.law, setup.wall, setup.circle, s.q0, s.duration,
+                    observe, sensor_model<7, 3>(sensor));
+        }
       },
       row_sink);
 }
