@@ -5,6 +5,8 @@
 // line of robot-specific math. Exits non-zero when a run does not do what it should, so the
 // tutorial cannot rot.
 //
+// Then the pose: the stiffness law holding the tool's orientation as well (puma560_stiffness_pose).
+//
 //   ictl_urdf_arm [URDF_DIR [OUT_DIR]]   (OUT_DIR: write each run's columns as CSV)
 #include <cmath>
 #include <cstdio>
@@ -34,15 +36,16 @@ ictl::SensorSettings<double, 6, 3> sensor() {
   return s;
 }
 
-// The run's columns into OUT_DIR/urdf_arm_<name>.csv when a directory is given (closed, and so
-// written, at the end of main).
+// The run's columns into OUT_DIR/<name>.csv when a directory is given (closed, and so written, at
+// the end of main).
 std::deque<std::unique_ptr<ictl::CsvWriter>> files;
 
 template <class Environment, class Truth>
-auto csv(const std::string& out, const char* name, const Environment& env, const Truth& truth) {
+auto csv(const std::string& out, const std::string& name, const Environment& env,
+         const Truth& truth) {
   ictl::CsvWriter* w = nullptr;
   if (!out.empty()) {
-    files.push_back(std::make_unique<ictl::CsvWriter>(out + "/urdf_arm_" + name + ".csv"));
+    files.push_back(std::make_unique<ictl::CsvWriter>(out + "/" + name + ".csv"));
     w = files.back().get();
   }
   return [w, &env, &truth](const auto& controller, const auto& sig) {
@@ -126,7 +129,7 @@ int main(int argc, char** argv) try {
   run.sensor = sensor();
   run.rate_limit.setConstant(1000);
   const auto on_sim =
-      ictl::run_arm(arm, stiffness, table, press, run, csv(out, "press", table, arm));
+      ictl::run_arm(arm, stiffness, table, press, run, csv(out, "urdf_arm_press", table, arm));
   std::printf("stiffness law, 1 kHz, library plant: %s\n", on_sim.report().c_str());
   check(!on_sim.end.diverged && std::abs(on_sim.fe_tail - on_sim.fe_star) < 0.05 &&
             on_sim.margin > 0 && !on_sim.rate.chatters(),
@@ -137,7 +140,7 @@ int main(int argc, char** argv) try {
   const ictl::mujoco::Plant<6, 3> plant(mj, mj.tool_body(puma), ictl::normalize(puma).tool,
                                         Eigen::Matrix3d::Identity());
   const auto on_mj = ictl::mujoco::run_arm(plant, arm, stiffness, table, press, run,
-                                           csv(out, "press_mujoco", table, arm));
+                                           csv(out, "urdf_arm_press_mujoco", table, arm));
   std::printf("stiffness law, 1 kHz, MuJoCo: %s\n", on_mj.report().c_str());
   check(!on_mj.end.diverged && std::abs(on_mj.fe_tail - on_mj.fe_star) < 0.05 &&
             !on_mj.rate.chatters(),
@@ -178,7 +181,7 @@ int main(int argc, char** argv) try {
   run.duration = 12.0;
   const double tool_true = armk.kinematic_parameters()(0);
   const auto track_sim =
-      ictl::run_arm(armk, impedance, free, circle, run, csv(out, "track", free, armk));
+      ictl::run_arm(armk, impedance, free, circle, run, csv(out, "urdf_arm_track", free, armk));
   std::printf("adaptive law, 1 kHz, library plant: %s; tool offset estimate %.4f m (true %.4f)\n",
               track_sim.report().c_str(), track_sim.theta_k_end(0), tool_true);
   check(!track_sim.end.diverged && track_sim.error_tail < 2e-3 &&
@@ -187,12 +190,44 @@ int main(int argc, char** argv) try {
         "tracks to 2 mm, the tool identified to 2 mm");
 
   const auto track_mj = ictl::mujoco::run_arm(plant, armk, impedance, free, circle, run,
-                                              csv(out, "track_mujoco", free, armk));
+                                              csv(out, "urdf_arm_track_mujoco", free, armk));
   std::printf("adaptive law, 1 kHz, MuJoCo: %s; tool offset estimate %.4f m\n",
               track_mj.report().c_str(), track_mj.theta_k_end(0));
   check(!track_mj.end.diverged && track_mj.error_tail < 2e-3 &&
             std::abs(track_mj.theta_k_end(0) - tool_true) < 2e-3,
         "MuJoCo alike");
+
+  // --- The pose: the tool's orientation at q0 held as well. ------------------------------------
+  // The stiffness law: its position part designed against T - (M_R + M_W) on every joint (all
+  // revolute), the same press.
+  const double M_R = 3, M_W = 1;
+  const auto env_pose = ictl::stiffness_envelope<double, 6, 3>(
+      T - Vec6::Constant(M_R + M_W), arm.gravity_bound(), arm.jacobian_bound(),
+      ictl::StiffnessForm::sp_sd, Vec3::Ones(),
+      Vec3::Constant(ictl::default_envelope_split<double>()),
+      ictl::default_envelope_margin<double>(), null_bound);
+  using PoseStiffness = ictl::SaturatingPoseStiffnessController<Arm, Sat, SatD>;
+  auto spp = [&](int j) { return Sat(0.9 * env_pose.M_P(j), env_pose.M_P(j)); };
+  PoseStiffness::RotationGains rg;
+  rg.K_R = 100;
+  rg.K_W = 5;
+  const PoseStiffness pose_stiffness(
+      arm, sg, {spp(0), spp(1), spp(2)},
+      {SatD(env_pose.M_D(0)), SatD(env_pose.M_D(1)), SatD(env_pose.M_D(2))}, rg,
+      Sat(0.9 * M_R, M_R), SatD(M_W));
+  const Eigen::Quaterniond q_hold(arm.orientation(arm.workspace(q0)));
+  const ictl::HeldOrientation<double, ictl::SpaceReference<double>> press_pose(press, q_hold);
+  run.duration = 6.0;  // the press settles more slowly with the orientation held
+  const auto pose_sim = ictl::run_arm(arm, pose_stiffness, table, press_pose, run,
+                                      csv(out, "puma560_stiffness_pose", table, arm));
+  std::printf("pose stiffness law, 1 kHz, library plant: %s\n", pose_sim.report().c_str());
+  // Not yet at rest after 6 s (the residual of (26) still decays: 2.15 N at 3 s, 1.25 N at 6 s).
+  check(!pose_sim.end.diverged &&
+            std::abs(pose_sim.fe_tail - pose_sim.fe_star) < 0.05 * pose_sim.fe_star &&
+            pose_sim.margin > 0 && pose_sim.angle_end < 0.2 * M_PI / 180 &&
+            !pose_sim.rate.chatters(),
+        "near the force of (26) (5 %), the orientation held to 0.2 degrees, within the limits");
+
   for (auto& f : files) {
     f->close();
   }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "ictl/scenarios/panda.hpp"
 #include "ictl/scenarios/panda_runner.hpp"
@@ -241,6 +242,64 @@ TEST(PandaScenarios, MuJoCoAndTheBuiltInPlantAgree) {
       1e3 * dx, fe_end, built_in.fe_end);
   EXPECT_LT(dx, 2e-4);
   EXPECT_NEAR(fe_end, built_in.fe_end, 1e-6);
+}
+
+// The same agreement for every pose scene: one 1 kHz loop of the pose law on each plant, the tool
+// point and the tool's axis compared at every ms.
+struct Gap {
+  double x = 0, axis = 0;
+};
+template <class Law, class Env, class Traj>
+Gap mujoco_gap(const Law& law, const sc::PandaChain& plant, const Env& env, const Traj& traj,
+               const Vec7& q0, double duration) {
+  std::vector<Vec3> x, z;
+  sc::run_panda(sc::PandaLoop::sampled, plant, law, env, traj, q0, duration,
+                [&](const auto&, const auto& sample) {
+                  x.push_back(sample.measurement.x);
+                  z.push_back(plant.orientation(plant.workspace(sample.measurement.q)).col(2));
+                });
+  const auto mj =
+      ictl::mujoco::Model::from_file(std::string(ICTL_MODEL_DIR) + "/mjcf/panda_tool.xml");
+  ictl::mujoco::Plant<7, 3> mplant(mj, "tool_tip", Eigen::Matrix3d::Identity());
+  mplant.set_friction(ictl::chains::panda_friction());
+  mplant.set_state(q0, Vec7::Zero());
+  ictl::mujoco::RunSettings rs;
+  rs.duration = duration;
+  rs.steps_per_tick = 10;
+  Gap g;
+  std::size_t k = 0;
+  ictl::mujoco::run(mplant, sc::panda_rate_limited(law, plant, q0), env, traj,
+                    ictl::chains::panda_torque_limits(), rs, [&](const auto& sample) {
+                      const Vec3 zk =
+                          plant.orientation(plant.workspace(sample.measurement.q)).col(2);
+                      g.x = std::max(g.x, (sample.measurement.x - x[k]).norm());
+                      g.axis = std::max(g.axis, std::atan2(zk.cross(z[k]).norm(), zk.dot(z[k])));
+                      ++k;
+                    });
+  EXPECT_EQ(k, x.size());
+  return g;
+}
+
+TEST(PandaScenarios, MuJoCoAndTheBuiltInPlantAgreeOnEveryPoseScene) {
+  for (const auto& s : {sc::panda_stiffness_press_pose(), sc::panda_stiffness_slide_pose()}) {
+    const auto setup = sc::PandaStiffnessSetup::make(s, models());
+    const Gap g =
+        mujoco_gap(*setup.pose_law, setup.plant, setup.table, *setup.pose_path, s.q0, s.duration);
+    std::printf("%s: MuJoCo against the built-in plant: max |dx| = %.3g mm, tool axis %.3g deg\n",
+                s.name.c_str(), 1e3 * g.x, g.axis * 180 / M_PI);
+    // Measured 5.3 um and 3.5e-4 degrees (the slower pose press strikes the table more softly
+    // than the position one); asked: an order of magnitude above.
+    EXPECT_LT(g.x, 5e-5);
+    EXPECT_LT(g.axis, 1e-4);
+  }
+  const sc::PandaImpedanceScenario s = sc::panda_impedance_tool_pose();
+  const auto setup = sc::PandaImpedanceSetup::make(s, models());
+  const Gap g =
+      mujoco_gap(*setup.pose_law, setup.plant, setup.wall, *setup.pose_circle, s.q0, s.duration);
+  std::printf("%s: MuJoCo against the built-in plant: max |dx| = %.3g mm, tool axis %.3g deg\n",
+              s.name.c_str(), 1e3 * g.x, g.axis * 180 / M_PI);
+  EXPECT_LT(g.x, 5e-5);  // measured 3.0 um and 5.1e-4 degrees
+  EXPECT_LT(g.axis, 1e-4);
 }
 #endif
 
