@@ -442,4 +442,50 @@ TEST(PoseImpedance, TheWristSingularityGivesAFiniteBoundedCommand) {
   EXPECT_EQ(singular, 1000);
 }
 
+// A corrupted pose input (q_d not a unit quaternion, a non-finite w_d or contact moment) gives the
+// safe command (gravity with the estimates, within the limits) and a frozen state, as any faulty
+// reading does; a q_d within 10 % of unit length is normalised and accepted.
+TEST(PoseImpedance, ACorruptedPoseInputGivesTheSafeCommand) {
+  using Law = PoseLaw<Puma>;
+  Law::Options o;
+  o.torque_limit.setConstant(100);
+  const Law law(puma(), ictl::PdPotential<double, 3>(Vec3::Constant(200)), pose_gains(puma()),
+                puma().dynamic_parameters(), puma().kinematic_parameters(), o);
+  Law::MeasurementType m;
+  m.q = puma_start();
+  m.qd.setConstant(0.1);
+  const auto ws = puma().workspace(m.q);
+  m.x = puma().position(ws);
+  Law::Reference r;
+  r.x = m.x;
+  r.q_d = Eigen::Quaterniond(puma().orientation(ws));
+  const Law::State s = law.initial_state(m);
+  ASSERT_EQ(law.evaluate(m, r, s).status, ictl::ControlStatus::ok);
+  Law::Reference near = r;
+  near.q_d.coeffs() *= 1.05;
+  EXPECT_EQ(law.evaluate(m, near, s).status, ictl::ControlStatus::ok);
+  auto expect_safe = [&](const Law::MeasurementType& mm, const Law::Reference& rr,
+                         const char* what) {
+    const auto out = law.evaluate(mm, rr, s);
+    EXPECT_EQ(out.status, ictl::ControlStatus::invalid_measurement) << what;
+    EXPECT_TRUE(out.u.allFinite()) << what;
+    EXPECT_LE(out.u.cwiseAbs().maxCoeff(), 100.0) << what;
+    EXPECT_EQ(out.state_dot.cwiseAbs().maxCoeff(), 0.0) << what;
+  };
+  Law::Reference bad = r;
+  bad.q_d.coeffs().setZero();
+  expect_safe(m, bad, "q_d = 0");
+  bad.q_d.coeffs() *= NAN;
+  expect_safe(m, bad, "q_d NaN");
+  bad = r;
+  bad.q_d.coeffs() *= 2.0;
+  expect_safe(m, bad, "|q_d| = 2");
+  bad = r;
+  bad.w_d(1) = INFINITY;
+  expect_safe(m, bad, "w_d infinite");
+  Law::MeasurementType mm = m;
+  mm.me(2) = NAN;
+  expect_safe(mm, r, "m_e NaN");
+}
+
 }  // namespace

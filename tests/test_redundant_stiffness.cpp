@@ -580,6 +580,37 @@ TEST(PoseStiffness, TheRotationalPartIsValidated) {
   EXPECT_EQ(make(r, 2.0), "accepted");
 }
 
+// A q_d that is not a unit quaternion (to 10 %) gives the safe command: gravity within the limits.
+TEST(PoseStiffness, ACorruptedOrientationReferenceGivesTheSafeCommand) {
+  Law::Gains g;
+  g.K_P = Vec3(1000, 1000, 1000);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = ictl::chains::panda_torque_limits();
+  PoseLaw::RotationGains r;
+  r.K_R = 10;
+  r.K_W = 1;
+  const PoseLaw law(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(1.8, 2.0), SatD(1.0));
+  PoseLaw::MeasurementType m;
+  m.q << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
+  m.qd.setConstant(0.2);
+  const auto ws = panda().workspace(m.q);
+  m.x = panda().position(ws);
+  PoseLaw::Reference ref;
+  ref.x = m.x + Vec3(0.01, 0, 0);
+  ref.q_d = Eigen::Quaterniond(panda().orientation(ws));
+  ASSERT_EQ(law.evaluate(m, ref, {}).status, ictl::ControlStatus::ok);
+  const Vec7 T = ictl::chains::panda_torque_limits();
+  for (const double scale : {0.0, 2.0, double(NAN)}) {
+    PoseLaw::Reference bad = ref;
+    bad.q_d.coeffs() *= scale;
+    const auto out = law.evaluate(m, bad, {});
+    EXPECT_EQ(out.status, ictl::ControlStatus::invalid_measurement) << scale;
+    EXPECT_TRUE(out.u.allFinite()) << scale;
+    EXPECT_TRUE((out.u.cwiseAbs().array() <= T.array()).all()) << scale;
+    EXPECT_LT((out.u - panda().gravity(ws)).norm(), 1e-9) << scale;  // gravity is within T here
+  }
+}
+
 TEST(PandaFriction, ReproducesThePublishedValues) {
   // Gaz et al. 2019 Table I, checked against ../shared/ARM7.md section 4 (copied here): tau_f at
   // qd = +0.5 rad/s, and zero at rest.

@@ -42,6 +42,11 @@ py::dict summary_dict(const ArmSummary<N>& s) {
     d["fe_star"] = s.fe_star;
     d["residual"] = s.residual;
   }
+  if (!std::isnan(s.tilt_max)) {  // the tool's tilt from its start direction [rad]
+    d["tilt_max"] = s.tilt_max;
+    d["tilt_tail"] = s.tilt_tail;
+    d["tilt_end"] = s.tilt_end;
+  }
   if (s.theta_k_end.size() > 0) {
     d["theta_k_end"] = to_numpy(s.theta_k_end);
     d["theta_d_end"] = to_numpy(s.theta_d_end);

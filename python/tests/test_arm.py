@@ -93,6 +93,14 @@ def test_a_run_has_the_scenarios_columns_and_its_summary_agrees_with_them(arm):
     # What the law read is the truth plus the sensor's noise, the force's at 0.1 N.
     assert 0.05 < np.std(c["fem3"] - c["fe3"]) < 0.2
     assert not s["diverged"] and s["faults"] == 0
+    # The tool frame's orientation (qw..qz) and the tilt of its z axis from where it started.
+    q = np.column_stack([c["qw"], c["qx"], c["qy"], c["qz"]])
+    assert np.allclose(np.linalg.norm(q, axis=1), 1)
+    w, x, y, z = q.T
+    axis = np.column_stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+    tilt = np.arccos(np.clip(axis @ axis[0], -1, 1))
+    assert np.isclose(s["tilt_max"], tilt.max(), atol=1e-7)
+    assert np.isclose(s["tilt_end"], tilt[-1], atol=1e-7)
 
 
 def test_continuous_and_sampled_runs_meet_at_rest_on_26(arm):
