@@ -14,6 +14,7 @@
 #include "ictl/ictl.hpp"
 #include "ictl/models/chain/chain.hpp"
 #include "ictl/urdf/load.hpp"
+#include "support/rejection.hpp"
 
 namespace {
 
@@ -486,6 +487,40 @@ TEST(PoseImpedance, ACorruptedPoseInputGivesTheSafeCommand) {
   Law::MeasurementType mm = m;
   mm.me(2) = NAN;
   expect_safe(mm, r, "m_e NaN");
+}
+
+// Each rotational gain is required: unset (NaN), negative, zero or infinite is rejected by name,
+// so are (12) on the rotational filter and K_D <= M_d on the rotational rows.
+TEST(PoseImpedance, TheRotationalGainsAreValidated) {
+  using Law = PoseLaw<Puma>;
+  auto make = [](const Law::Gains& g) {
+    return ictl_support::rejection([&] {
+      Law law(puma(), ictl::PdPotential<double, 3>(Vec3::Constant(200)), g,
+              puma().dynamic_parameters(), puma().kinematic_parameters(),
+              Law::Options::unclipped());
+    });
+  };
+  ASSERT_EQ(make(pose_gains(puma())), "accepted");
+  for (const char* name : {"M_d", "B_d", "K_d", "K_P", "K_D"}) {
+    for (const double bad : {double(NAN), -1.0, 0.0, double(INFINITY)}) {
+      Law::Gains g = pose_gains(puma());
+      auto& r = g.rotation;
+      double& v = std::string(name) == "M_d"   ? r.M_d
+                  : std::string(name) == "B_d" ? r.B_d
+                  : std::string(name) == "K_d" ? r.K_d
+                  : std::string(name) == "K_P" ? r.K_P
+                                               : r.K_D;
+      v = bad;
+      EXPECT_NE(make(g).find(std::string("rotation.") + name), std::string::npos)
+          << name << " = " << bad << ": " << make(g);
+    }
+  }
+  Law::Gains g = pose_gains(puma());
+  g.rotation.B_d = 0.5;  // < sqrt(4 * 10 * 0.2) = 2.83
+  EXPECT_NE(make(g).find("condition (12) on the rotation"), std::string::npos) << make(g);
+  g = pose_gains(puma());
+  g.rotation.K_D = 0.2;  // = M_d
+  EXPECT_NE(make(g).find("must exceed rotation.M_d"), std::string::npos) << make(g);
 }
 
 }  // namespace
