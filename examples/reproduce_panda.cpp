@@ -150,9 +150,8 @@ void run_stiffness(const sc::PandaStiffnessScenario& s, const sc::PandaModels& m
       "  plant: the Panda holding a tool (panda_tool.urdf), tool point %.4g m along link 7's "
       "z, %.4g kg on link 7 in all, Gaz et al. friction; the law knows this model\n",
       setup.plant.kinematic_parameters()(0), setup.plant.dynamic_parameters()(60));
-  std::printf("  envelope (22)%s: %s\n",
-              s.pose ? " of the position part, against T - (M_R + M_W)" : "",
-              (s.pose ? *setup.pose_envelope : setup.envelope).report().c_str());
+  std::printf("  envelope (22): %s\n",
+              (s.pose ? setup.pose_envelope->report() : setup.envelope.report()).c_str());
   print_torque(sum.torque);
   std::printf(
       "  at t = %.3g s: |f_e| = %.4g N; at t = %.3g s (|qd| = %.2g%s): |f_e| = %.4g N, "

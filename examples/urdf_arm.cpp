@@ -5,7 +5,8 @@
 // line of robot-specific math. Exits non-zero when a run does not do what it should, so the
 // tutorial cannot rot.
 //
-// Then the pose: the stiffness law holding the tool's orientation as well (puma560_stiffness_pose).
+// Then the pose: the stiffness law holding the tool's orientation as well (puma560_stiffness_pose),
+// and the adaptive law tracking the circle with it held (puma560_impedance_pose).
 //
 //   ictl_urdf_arm [URDF_DIR [OUT_DIR]]   (OUT_DIR: write each run's columns as CSV)
 #include <cmath>
@@ -198,23 +199,24 @@ int main(int argc, char** argv) try {
         "MuJoCo alike");
 
   // --- The pose: the tool's orientation at q0 held as well. ------------------------------------
-  // The stiffness law: its position part designed against T - (M_R + M_W) on every joint (all
-  // revolute), the same press.
-  const double M_R = 3, M_W = 1;
-  const auto env_pose = ictl::stiffness_envelope<double, 6, 3>(
-      T - Vec6::Constant(M_R + M_W), arm.gravity_bound(), arm.jacobian_bound(),
+  // The stiffness law: 4 N m of every joint's headroom given to the rotation (M_R = 3, M_W = 1),
+  // the position part designed against what is left (ictl_tune --rotation-bound 4 --rotation-split
+  // 0.25 prints the same envelope), the same press.
+  const auto env_pose = ictl::pose_stiffness_envelope<double, 6, 3>(
+      T, arm.gravity_bound(), arm.jacobian_bound(), arm.prismatic_joints(),
       ictl::StiffnessForm::sp_sd, Vec3::Ones(),
-      Vec3::Constant(ictl::default_envelope_split<double>()),
+      Vec3::Constant(ictl::default_envelope_split<double>()), 4.0, 0.25,
       ictl::default_envelope_margin<double>(), null_bound);
+  std::printf("pose envelope: %s\n", env_pose.report().c_str());
   using PoseStiffness = ictl::SaturatingPoseStiffnessController<Arm, Sat, SatD>;
-  auto spp = [&](int j) { return Sat(0.9 * env_pose.M_P(j), env_pose.M_P(j)); };
+  const auto& envp = env_pose.position;
+  auto spp = [&](int j) { return Sat(0.9 * envp.M_P(j), envp.M_P(j)); };
   PoseStiffness::RotationGains rg;
   rg.K_R = 100;
   rg.K_W = 5;
-  const PoseStiffness pose_stiffness(
-      arm, sg, {spp(0), spp(1), spp(2)},
-      {SatD(env_pose.M_D(0)), SatD(env_pose.M_D(1)), SatD(env_pose.M_D(2))}, rg,
-      Sat(0.9 * M_R, M_R), SatD(M_W));
+  const PoseStiffness pose_stiffness(arm, sg, {spp(0), spp(1), spp(2)},
+                                     {SatD(envp.M_D(0)), SatD(envp.M_D(1)), SatD(envp.M_D(2))}, rg,
+                                     Sat(0.9 * env_pose.M_R, env_pose.M_R), SatD(env_pose.M_W));
   const Eigen::Quaterniond q_hold(arm.orientation(arm.workspace(q0)));
   const ictl::HeldOrientation<double, ictl::SpaceReference<double>> press_pose(press, q_hold);
   run.duration = 6.0;  // the press settles more slowly with the orientation held
@@ -227,6 +229,43 @@ int main(int argc, char** argv) try {
             pose_sim.margin > 0 && pose_sim.angle_end < 0.2 * M_PI / 180 &&
             !pose_sim.rate.chatters(),
         "near the force of (26) (5 %), the orientation held to 0.2 degrees, within the limits");
+
+  // The adaptive law on the pose (m = n = 6, the square case): the circle with the tool's
+  // orientation held and its length unknown. It starts where [J_v; J_w] is well conditioned
+  // (sigma_min / sigma_max = 0.15). At the press's q0 it is 0.012: on the circle from there the
+  // damped inverse acts in most ticks and the 1 kHz loop diverges at 1.78 s.
+  using PoseImpedance = ictl::AdaptivePoseImpedanceController<ArmK>;
+  PoseImpedance::Gains pg;
+  static_cast<Impedance::Gains&>(pg) = ig;
+  pg.rotation.M_d = 0.05;  // the Panda scenario's rotational impedance (docs/reproduction.md)
+  pg.rotation.B_d = 1.5;
+  pg.rotation.K_d = 5;
+  pg.rotation.K_P = 75;
+  pg.rotation.K_D = 10;
+  PoseImpedance::Options po = io;
+  po.posture_stiffness.setZero();  // no self-motion left to shape: m = n
+  po.posture_damping.setZero();
+  Vec6 q_pose;
+  q_pose << 0, -1.0, 0.5, 0, 1.0, 0;
+  const PoseImpedance pose_impedance(armk, ictl::PdPotential<double, 3>(Vec3::Constant(3000)), pg,
+                                     armk.dynamic_parameters(), tool_guess, po);
+  const auto ws_pose = armk.workspace(q_pose);
+  const Vec3 start_pose = armk.position(ws_pose);
+  const ictl::HeldOrientation<double, ictl::SpaceReference<double>> circle_pose(
+      ictl::SpaceReference<double>::circle(start_pose - Vec3(0.05, 0, 0), Vec3(0, 0.3, 1),
+                                           start_pose, 2 * M_PI / 4, 2.0),
+      Eigen::Quaterniond(armk.orientation(ws_pose)));
+  run.q0 = q_pose;
+  run.duration = 12.0;
+  const auto track_pose = ictl::run_arm(armk, pose_impedance, free, circle_pose, run,
+                                        csv(out, "puma560_impedance_pose", free, armk));
+  std::printf("adaptive pose law, 1 kHz, library plant: %s; tool offset estimate %.4f m\n",
+              track_pose.report().c_str(), track_pose.theta_k_end(0));
+  // With the orientation held the tool length is unobservable (w x R e_z = 0): it stays a guess.
+  check(!track_pose.end.diverged && track_pose.error_tail < 1e-3 &&
+            track_pose.angle_end < 0.1 * M_PI / 180 && !track_pose.growth.growing() &&
+            !track_pose.rate.chatters() && track_pose.margin > 0,
+        "tracks to 1 mm with the orientation held to 0.1 degrees, within the limits");
 
   for (auto& f : files) {
     f->close();

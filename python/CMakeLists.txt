@@ -2,7 +2,8 @@
 # it (sweeps, the ictl-sweep command), assembled under <build>/python so the tests run against the
 # build tree, and installed into the interpreter's site-packages by `cmake --install`.
 pybind11_add_module(_ictl MODULE NO_EXTRAS
-  src/module.cpp src/models.cpp src/controllers.cpp src/arm.cpp src/scenarios_impedance.cpp
+  src/module.cpp src/models.cpp src/controllers.cpp src/arm.cpp src/arm_pose.cpp
+  src/scenarios_impedance.cpp
   src/scenarios_stiffness.cpp src/panda.cpp)
 target_link_libraries(_ictl PRIVATE ictl ictl_warnings)
 target_compile_definitions(_ictl PRIVATE ICTL_VERSION_INFO="${PROJECT_VERSION}")

@@ -180,3 +180,22 @@ TEST(OrientationError, IsTheRotationVectorThatTakesRToRdTheShortWay) {
   EXPECT_LT((ictl::orientation_error<double>(Rd, R) - vee).norm(), 1e-11);
   EXPECT_FALSE(ictl::orientation_error<double>(Rd * NAN, R).allFinite());
 }
+
+// The 5-row task's tilt error: the shortest rotation taking the axis a to a_d, perpendicular to
+// both, of the angle between them; the short way at 179 and 181 degrees; finite when antiparallel.
+TEST(OrientationError, TheTiltErrorTurnsTheAxisTheShortWay) {
+  const double deg = M_PI / 180;
+  const Eigen::Vector3d a = Eigen::Vector3d::UnitZ();
+  for (const double angle : {1e-9, 0.3, 90 * deg, 179 * deg, 181 * deg}) {
+    const Eigen::Vector3d a_d = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()) * a;
+    const Eigen::Vector3d e = ictl::tilt_error<double>(a_d, a);
+    const double short_way = angle <= M_PI ? angle : 2 * M_PI - angle;
+    EXPECT_NEAR(e.norm(), short_way, 1e-12) << angle;
+    EXPECT_LT((ictl::rotation_of<double>(e) * a - a_d).norm(), 1e-12) << angle;
+    EXPECT_NEAR(e.dot(a), 0, 1e-15);
+  }
+  const Eigen::Vector3d flip = ictl::tilt_error<double>(-a, a);
+  EXPECT_NEAR(flip.norm(), M_PI, 1e-15);
+  EXPECT_LT((ictl::rotation_of<double>(flip) * a + a).norm(), 1e-12);
+  EXPECT_LT(ictl::tilt_error<double>(a, 3 * a).norm(), 1e-15);  // normalised, no error
+}

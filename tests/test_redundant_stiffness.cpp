@@ -412,9 +412,10 @@ TEST(PoseStiffness, TheBoundHoldsWithTheRotationalPartAtTenToTheFiveStates) {
     g.form = d % 2 ? ictl::StiffnessForm::spd : ictl::StiffnessForm::sp_sd;
     g.null_damping = 2;
     g.null_bound = 1;
-    const auto env = ictl::stiffness_envelope<double, 7, 3>(
-        T - Vec7::Constant(MR + MW), panda().gravity_bound(), panda().jacobian_bound(), g.form,
-        Vec3::Ones(), Vec3::Constant(0.3), 0.01, g.null_bound);
+    const auto pose_env = ictl::pose_stiffness_envelope<double, 7, 3>(
+        T, panda().gravity_bound(), panda().jacobian_bound(), panda().prismatic_joints(), g.form,
+        Vec3::Ones(), Vec3::Constant(0.3), MR + MW, MW / (MR + MW), 0.01, g.null_bound);
+    const auto& env = pose_env.position;
     const Vec3 MD = g.form == ictl::StiffnessForm::sp_sd ? env.M_D : Vec3::Constant(3.0);
     PoseLaw::RotationGains r;
     const Eigen::Quaterniond q_d(random_rotation(gen));
@@ -440,6 +441,49 @@ TEST(PoseStiffness, TheBoundHoldsWithTheRotationalPartAtTenToTheFiveStates) {
   }
   std::printf("pose law at %d states: largest |u_i| / T_i = %.4f\n", states, worst);
   EXPECT_LT(worst, 1.0);  // strictly: the final clip to T_i never acted
+}
+
+// The pose envelope: M_R + M_W as given and split, the position part's envelope against T - b on
+// the revolute joints only, its margins those of the whole command; a b beyond a joint's headroom
+// is rejected naming the joint.
+TEST(PoseStiffness, TheEnvelopeBudgetsTheRotationOnTheRevoluteJoints) {
+  const Vec7 T = ictl::chains::panda_torque_limits();
+  const auto& Bg = panda().gravity_bound();
+  const auto& BJ = panda().jacobian_bound();
+  const Vec3 w = Vec3::Ones(), rho = Vec3::Constant(0.3);
+  const auto e = ictl::pose_stiffness_envelope<double, 7, 3>(
+      T, Bg, BJ, panda().prismatic_joints(), ictl::StiffnessForm::sp_sd, w, rho, 2.0, 0.25);
+  EXPECT_DOUBLE_EQ(e.M_R, 1.5);
+  EXPECT_DOUBLE_EQ(e.M_W, 0.5);
+  EXPECT_TRUE(e.position.design.sufficient());
+  const auto direct = ictl::stiffness_envelope<double, 7, 3>(T - Vec7::Constant(2.0), Bg, BJ,
+                                                             ictl::StiffnessForm::sp_sd, w, rho);
+  EXPECT_EQ(e.position.M_P, direct.M_P);
+  const auto none =
+      ictl::stiffness_envelope<double, 7, 3>(T, Bg, BJ, ictl::StiffnessForm::sp_sd, w, rho);
+  EXPECT_LT(e.position.M_P(0), none.M_P(0));  // the rotation's share comes out of the position's
+  // |u_i| <= B_gi + B_Ji demand + b: the margin against T is the position part's against T'.
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(e.position.margin(i), T(i) - Bg(i) - BJ(i) * e.position.design.demand - 2.0, 1e-9);
+  }
+  EXPECT_NEAR(e.largest_rotation_bound, (T - Bg).minCoeff(), 1e-12);
+  std::printf("Panda pose envelope: %s\n", e.report().c_str());
+  // A prismatic joint keeps its T_i (its row of J_w is zero).
+  const Eigen::Vector3d T3(50, 40, 30), Bg3(1, 2, 3), BJ3(1, 1, 1);
+  const auto p = ictl::pose_stiffness_envelope<double, 3, 3>(
+      T3, Bg3, BJ3, {false, true, false}, ictl::StiffnessForm::sp_sd, w, rho, 5.0, 0.3);
+  EXPECT_EQ(p.T_position, Eigen::Vector3d(45, 40, 25));
+  auto reject = [&](double b, double split) {
+    return ictl_support::rejection([&] {
+      (void)ictl::pose_stiffness_envelope<double, 7, 3>(
+          T, Bg, BJ, panda().prismatic_joints(), ictl::StiffnessForm::sp_sd, w, rho, b, split);
+    });
+  };
+  EXPECT_NE(reject(11.99, 0.3).find("leaves joint 5 no headroom"), std::string::npos);
+  EXPECT_NE(reject(-1, 0.3).find("rotation_bound"), std::string::npos);
+  EXPECT_NE(reject(INFINITY, 0.3).find("rotation_bound"), std::string::npos);
+  EXPECT_NE(reject(2, 1.0).find("rotation_split"), std::string::npos);
+  EXPECT_EQ(reject(2, 0.0), "accepted");
 }
 
 TEST(PoseStiffness, WithoutTheRotationalGainsItIsThePositionLaw) {
@@ -473,18 +517,40 @@ TEST(PoseStiffness, WithoutTheRotationalGainsItIsThePositionLaw) {
   EXPECT_LE(worst, 1e-12);
 }
 
-// From a large error (0.29 m and 120 degrees) in free space: V of (29) plus U_R never increases
-// between samples over 10 s of RK4, and the arm reaches x_d and R_d; with the rotational damping's
-// sign flipped (a mutant of the law) V rises.
+// From a large error (0.29 m and 120 degrees) in free space, on the Panda (n = 7) and the PUMA 560
+// (n = 6, the square case m = n of the pose): V of (29) plus U_R never increases between samples
+// over 10 s of RK4, and the arm reaches x_d and R_d; with the rotational damping's sign flipped (a
+// mutant of the law) V rises.
 constexpr double kPoseKW = 2.0, kPoseMW = 1.0;
 
-struct FlippedDamping : PoseLaw {
-  using PoseLaw::PoseLaw;
+// Without its joints' viscous friction, as in the adaptive law's test: it would hide the mutant's
+// added energy (and only ever removes energy from the law's V).
+using Puma = ictl::ChainModel<double, 6>;
+const Puma& puma() {
+  static const Puma p([] {
+    auto d = ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/puma560.urdf", "base_link",
+                                    "tool0");
+    for (auto& j : d.joints) {
+      j.viscous = 0;
+    }
+    return d;
+  }());
+  return p;
+}
+template <class Arm>
+using PoseLawOn = ictl::SaturatingPoseStiffnessController<Arm, Sat, SatD>;
+
+template <class Arm>
+struct FlippedDamping : PoseLawOn<Arm> {
+  using Base = PoseLawOn<Arm>;
+  using Base::Base;
   // The law with +sigma_W(k_W |w|) w/|w| in place of -: twice the damping part added back.
-  Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
-    Output out = PoseLaw::evaluate(m, ref, s);
-    const auto ws = panda().workspace(m.q);
-    const Eigen::Matrix<double, 3, 7> Jw = panda().angular_jacobian(ws);
+  typename Base::Output evaluate(const typename Base::MeasurementType& m,
+                                 const typename Base::Reference& ref,
+                                 const typename Base::State& s) const noexcept {
+    typename Base::Output out = Base::evaluate(m, ref, s);
+    const auto ws = this->model().workspace(m.q);
+    const auto Jw = this->model().angular_jacobian(ws);
     const Vec3 w = Jw * m.qd;
     if (w.norm() > 0) {
       out.u += 2 * Jw.transpose() * (SatD(kPoseMW)(kPoseKW * w.norm()) / w.norm() * w);
@@ -497,35 +563,40 @@ struct PoseRun {
   double rise = 0, V0 = 0, angle_end = 0, error_end = 0;
 };
 
-template <class L>
-PoseRun pose_run() {
-  Law::Gains g;
+// The position bounds M_P, M_D and the rotational M_R: the Panda's carry the light arm at a few N;
+// the PUMA's links weigh up to 17 kg and take 20 N and 6 N m to reach the pose within the run.
+template <class L, class Arm>
+PoseRun pose_run(const Arm& arm, const typename Arm::JointVector& q0, const Vec3& offset,
+                 const typename Arm::JointVector& T, double MP, double MR,
+                 ictl::RotationTask task) {
+  using JV = typename Arm::JointVector;
+  typename L::Position::Gains g;
   g.K_P = Vec3(800, 800, 800);
   g.K_D = Vec3(60, 60, 60);
-  g.T = ictl::chains::panda_torque_limits();
+  g.T = T;
   g.null_damping = 5;
   g.null_bound = 1;
-  Vec7 q0;
-  q0 << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
-  const auto w0 = panda().workspace(q0);
-  PoseLaw::RotationGains r;
+  const auto w0 = arm.workspace(q0);
+  typename L::RotationGains r;
   const Eigen::Quaterniond q_d(
       Eigen::AngleAxisd(2 * M_PI / 3, Vec3(1, 1, 0).normalized()).toRotationMatrix() *
-      panda().orientation(w0));
+      arm.orientation(w0));
   r.K_R = 20;
   r.K_W = kPoseKW;
-  const L law(panda(), g, sp(Vec3(4, 4, 4)), sd(Vec3(2, 2, 2)), r, Sat(2.7, 3.0), SatD(kPoseMW));
-  const Vec3 target = panda().position(w0) + Vec3(0.2, -0.15, 0.15);
+  r.task = task;
+  const L law(arm, g, sp(Vec3::Constant(MP)), sd(Vec3::Constant(MP / 2)), r, Sat(0.9 * MR, MR),
+              SatD(kPoseMW));
+  const Vec3 target = arm.position(w0) + offset;
   using Target = ictl::HeldOrientation<double, ictl::SetPoint<double, 3>>;
-  using Loop = ictl::ClosedLoop<Panda, L, ictl::FreeSpace<double, 3>, Target>;
-  const Loop loop(panda(), law, {}, Target(ictl::SetPoint<double, 3>(target), q_d));
+  using Loop = ictl::ClosedLoop<Arm, L, ictl::FreeSpace<double, 3>, Target>;
+  const Loop loop(arm, law, {}, Target(ictl::SetPoint<double, 3>(target), q_d));
   ictl::SimulationSettings set;
   set.duration = 10.0;
   set.step = 2e-4;
   PoseRun res;
   double prev = NAN;
   const ictl::FreeSpace<double, 3> free;
-  ictl::simulate(loop, loop.initial_state(q0, Vec7::Zero()), set,
+  ictl::simulate(loop, loop.initial_state(q0, JV::Zero()), set,
                  [&](double t, const typename Loop::State& X) {
                    const auto sig = loop.signals(t, X);
                    const double V = law.lyapunov(sig.measurement, sig.reference, sig.output, free);
@@ -541,19 +612,110 @@ PoseRun pose_run() {
   return res;
 }
 
-TEST(PoseStiffness, VNeverIncreasesFromLargeErrorsAndTheArmReachesThePose) {
-  const PoseRun run = pose_run<PoseLaw>();
+template <class Arm>
+void expect_the_pose_law_keeps_v(const char* name, const Arm& arm,
+                                 const typename Arm::JointVector& q0, const Vec3& offset,
+                                 const typename Arm::JointVector& T, double MP, double MR,
+                                 ictl::RotationTask task = ictl::RotationTask::full) {
+  const PoseRun run = pose_run<PoseLawOn<Arm>>(arm, q0, offset, T, MP, MR, task);
   std::printf(
-      "pose law from 0.29 m and 120 degrees: V0 = %.4g J, largest rise of V %.3g J; at 10 s "
+      "%s, pose law from %.2g m and 120 degrees: V0 = %.4g J, largest rise of V %.3g J; at 10 s "
       "|e| = %.3g rad, |x - x_d| = %.3g m\n",
-      run.V0, run.rise, run.angle_end, run.error_end);
-  EXPECT_LT(run.rise, 1e-7 * run.V0);
+      name, offset.norm(), run.V0, run.rise, run.angle_end, run.error_end);
+  constexpr double tolerance = 1e-7;  // of V0: RK4's error at 0.2 ms (measured below 1e-11)
+  EXPECT_LT(run.rise, tolerance * run.V0);
   EXPECT_LT(run.angle_end, 1e-3);
   EXPECT_LT(run.error_end, 1e-3);
-  const PoseRun flipped = pose_run<FlippedDamping>();
-  std::printf("with the rotational damping's sign flipped: largest rise of V %.3g J\n",
+  const PoseRun flipped = pose_run<FlippedDamping<Arm>>(arm, q0, offset, T, MP, MR, task);
+  std::printf("%s, with the rotational damping's sign flipped: largest rise of V %.3g J\n", name,
               flipped.rise);
-  EXPECT_GT(flipped.rise, 1e-4 * run.V0);  // measured 6.1e-3 J against 0 for the law
+  // The mutant clears the law's tolerance a hundredfold (measured: 6.1e-3 J Panda, 2.1e-3 J PUMA).
+  EXPECT_GT(flipped.rise, 100 * tolerance * run.V0);
+}
+
+TEST(PoseStiffness, VNeverIncreasesFromLargeErrorsAndTheArmReachesThePose) {
+  Vec7 q0;
+  q0 << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
+  expect_the_pose_law_keeps_v("Panda", panda(), q0, Vec3(0.2, -0.15, 0.15),
+                              ictl::chains::panda_torque_limits(), 4.0, 3.0);
+}
+
+// The 5-row task: only the tool's z axis held (q_d is the start turned 120 degrees about (1, 1, 0):
+// the axis is 119.5 degrees off), the roll left to the null-space term.
+TEST(PoseStiffness, VNeverIncreasesWithTheTiltTask) {
+  Vec7 q0;
+  q0 << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
+  expect_the_pose_law_keeps_v("Panda, tilt task", panda(), q0, Vec3(0.2, -0.15, 0.15),
+                              ictl::chains::panda_torque_limits(), 4.0, 3.0,
+                              ictl::RotationTask::tilt);
+}
+
+// The tilt task ignores the roll of q_d about the tool axis; its e is the shortest rotation of
+// the axis, perpendicular to it; with the axis aligned it only damps the tilting velocity.
+TEST(PoseStiffness, TheTiltTaskIgnoresTheRollAboutTheToolAxis) {
+  Law::Gains g;
+  g.K_P = Vec3(1000, 1000, 1000);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = ictl::chains::panda_torque_limits();
+  PoseLaw::RotationGains r;
+  r.K_R = 30;
+  r.K_W = 3;
+  r.task = ictl::RotationTask::tilt;
+  r.axis = Vec3(0, 0, 2);  // normalised by the law
+  const PoseLaw law(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(1.8, 2.0), SatD(1.0));
+  std::mt19937 gen(23);
+  std::uniform_real_distribution<double> sym(-1, 1);
+  double worst = 0, along = 0;
+  for (int k = 0; k < 1000; ++k) {
+    PoseLaw::MeasurementType m;
+    for (int i = 0; i < 7; ++i) {
+      m.q(i) = 1.5 * sym(gen);
+      m.qd(i) = 2 * sym(gen);
+    }
+    const auto ws = panda().workspace(m.q);
+    m.x = panda().position(ws);
+    PoseLaw::Reference ref;
+    ref.x = m.x + 0.1 * Vec3(sym(gen), sym(gen), sym(gen));
+    ref.q_d = Eigen::Quaterniond(random_rotation(gen));
+    PoseLaw::Reference rolled = ref;  // q_d turned about its own tool axis
+    rolled.q_d = ref.q_d * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI * sym(gen), Vec3::UnitZ()));
+    const auto out = law.evaluate(m, ref, {});
+    worst = std::max(worst, (out.u - law.evaluate(m, rolled, {}).u).cwiseAbs().maxCoeff());
+    const Vec3 a = panda().orientation(ws).col(2);
+    along = std::max(along, std::abs(out.e_R.dot(a)));
+    const Vec3 a_d = ref.q_d.toRotationMatrix().col(2);
+    ASSERT_NEAR(out.e_R.norm(), std::acos(std::clamp(a.dot(a_d), -1.0, 1.0)), 1e-9);
+  }
+  EXPECT_LT(worst, 1e-9);  // the rotation matrices' rounding, through atan2
+  EXPECT_LT(along, 1e-12);
+  // The full task on the same states does see the roll: the test can tell the two apart.
+  PoseLaw::RotationGains full = r;
+  full.task = ictl::RotationTask::full;
+  const PoseLaw law6(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), full, Sat(1.8, 2.0),
+                     SatD(1.0));
+  PoseLaw::MeasurementType m;
+  m.q << 0.1, -0.6, 0.2, -2.2, 0.1, 1.7, 0.6;
+  const auto ws = panda().workspace(m.q);
+  m.x = panda().position(ws);
+  PoseLaw::Reference ref;
+  ref.x = m.x;
+  ref.q_d = Eigen::Quaterniond(panda().orientation(ws)) *
+            Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));  // a pure roll
+  EXPECT_LT(law.evaluate(m, ref, {}).e_R.norm(), 1e-12);                // no tilt: no error
+  EXPECT_NEAR(law6.evaluate(m, ref, {}).e_R.norm(), 0.5, 1e-12);
+  r.axis = Vec3::Zero();
+  EXPECT_NE(ictl_support::rejection([&] {
+              PoseLaw bad(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(1.8, 2.0),
+                          SatD(1.0));
+            }).find("axis"),
+            std::string::npos);
+}
+
+TEST(PoseStiffness, VNeverIncreasesOnTheSixJointPuma) {
+  Puma::JointVector q0, T;
+  q0 << 0.2, -0.5, 0.4, 0.3, 0.9, 0.2;
+  T << 97.6, 186.4, 89.4, 24.2, 20.1, 21.3;  // examples/urdf_arm.cpp's limits
+  expect_the_pose_law_keeps_v("PUMA 560", puma(), q0, Vec3(0.2, -0.15, 0.15), T, 20.0, 6.0);
 }
 
 TEST(PoseStiffness, TheRotationalPartIsValidated) {

@@ -11,6 +11,8 @@
 //            --period T  --kd K1,K2,K3  --null-damping K_N  --armature JOINT=A,...  (the
 //            sampled-loop check of the damping at the loop's period, on the arm with its rotor
 //            inertias)
+//            --rotation-bound B --rotation-split RHO  (the pose law: B = M_R + M_W [N m] taken
+//            from every revolute joint's headroom, the position part's envelope against the rest)
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -54,6 +56,10 @@ constexpr const char* kUsage = R"(usage: ictl_tune rotradi | scara [OPTION...]
   --null-damping K_N    a redundant arm's null-space damping for that check (default 0; needs
                         --null-bound)
   --armature J=A,...    rotor inertias [kg m^2] of the joints named (URDF has no field for them)
+  --rotation-bound B    the pose law (a chain): M_R + M_W = B [N m] for the tool's orientation,
+                        budgeted on every revolute joint; the position envelope is then made
+                        against T - B (default: the position law alone)
+  --rotation-split RHO  the share of M_W in B, in [0, 1) (default 0.3)
 )";
 
 [[noreturn]] void usage(const std::string& msg) {
@@ -84,6 +90,8 @@ struct Options {
   double split = ictl::default_envelope_split<double>();
   double margin = ictl::default_envelope_margin<double>();
   double null_bound = 0;
+  double rotation_bound = -1;  // < 0: the position law alone
+  double rotation_split = ictl::default_envelope_split<double>();
 };
 
 template <int N>
@@ -105,10 +113,25 @@ void tune(const Model& model, const Options& o, const Eigen::Matrix<double, Mode
   const Eigen::IOFormat row(5, Eigen::DontAlignCols, ", ", ", ");
   std::cout << "B_g = (" << Bg.transpose().format(row) << "), B_J = (" << BJ.transpose().format(row)
             << ")" << bounds_note << "\nT = (" << T.transpose().format(row) << ")\n";
-  const auto e =
-      ictl::stiffness_envelope<double, N, 3>(T, Bg, BJ, o.form, vec<3>(o.weights, "--weights"),
-                                             Vec3::Constant(o.split), o.margin, o.null_bound);
-  std::cout << "envelope: " << e.report() << "\n";
+  const Vec3 w = vec<3>(o.weights, "--weights"), split = Vec3::Constant(o.split);
+  const auto e = [&] {
+    if constexpr (ictl::detail::has_prismatic_joints<Model>::value) {
+      if (o.rotation_bound >= 0) {
+        const auto p = ictl::pose_stiffness_envelope<double, N, 3>(
+            T, Bg, BJ, model.prismatic_joints(), o.form, w, split, o.rotation_bound,
+            o.rotation_split, o.margin, o.null_bound);
+        std::cout << "pose envelope: " << p.report() << "\n";
+        return p.position;
+      }
+    }
+    if (o.rotation_bound >= 0) {
+      usage("--rotation-bound needs a chain (--urdf or --mjcf): the papers' robots have no pose");
+    }
+    auto r =
+        ictl::stiffness_envelope<double, N, 3>(T, Bg, BJ, o.form, w, split, o.margin, o.null_bound);
+    std::cout << "envelope: " << r.report() << "\n";
+    return r;
+  }();
   using Sat = ictl::LinearTanhSaturation<double>;
   using SatD = ictl::HardSaturation<double>;
   using Law = ictl::SaturatingStiffnessController<Model, Sat, SatD>;
@@ -232,6 +255,13 @@ int main(int argc, char** argv) try {
       o.kd = numbers(a, value());
     } else if (a == "--null-damping") {
       o.null_damping = numbers(a, value()).at(0);
+    } else if (a == "--rotation-bound") {
+      o.rotation_bound = numbers(a, value()).at(0);
+      if (!(o.rotation_bound >= 0)) {
+        usage("--rotation-bound needs a value >= 0");
+      }
+    } else if (a == "--rotation-split") {
+      o.rotation_split = numbers(a, value()).at(0);
     } else if (a == "--armature") {
       std::stringstream ss(value());
       std::string item;

@@ -62,9 +62,14 @@ def free():
 
 def simulate(law, reference, *, q0, duration, environment=None, period=None, sensor=None,
              rate_limit=None, plant=None, mujoco=None, mujoco_timestep=1e-4, step=1e-4, qd0=None,
-             columns=True):
+             columns=True, orientation=None):
     """Runs `law` on a chain from rest at q0 for `duration` seconds, tracking `reference`
     (ictl.hold, line, waypoints, move, circle) in `environment` (ictl.plane; None: free space).
+
+    orientation: for a pose law (built with rotation=), the tool frame's orientation held while
+        the tool point follows `reference`: a unit quaternion (w, x, y, z) in the base frame; None
+        holds the tool's orientation at q0 (on the law's model). The columns then carry qw..qz,
+        qdw..qdz, eo and me, and the summary the tool's tilt (tilt_max, tilt_tail, tilt_end).
 
     period: None runs the law in continuous time with exact readings; a period [s] runs it in a
         loop of that period (zero-order hold), the command before the first tick being g(q0).
@@ -91,7 +96,7 @@ def simulate(law, reference, *, q0, duration, environment=None, period=None, sen
         law, reference, environment if environment is not None else free(), q0, duration,
         qd0=qd0, period=period or 0.0, step=step, sensor=sensor, rate_limit=rate_limit,
         plant=plant, mujoco=os.fspath(mujoco) if mujoco is not None else "",
-        mujoco_timestep=mujoco_timestep, columns=columns)
+        mujoco_timestep=mujoco_timestep, columns=columns, orientation=orientation)
     return Run(cols, summary)
 
 
@@ -121,9 +126,10 @@ class ArmScenario:
         MJCF (ictl.load_mjcf). armature: {joint: rotor inertia} (ChainDescription.with_armature).
         tool_axis: the axis of theta_k, the tool offset the adaptive law estimates.
     law: "stiffness" (ictl.SaturatingStiffness) or "adaptive" (ictl.AdaptiveImpedance).
-    gains: the law's keyword arguments (a namespace: sweep "gains.K_D"). The stiffness law's M_P
-        and M_D, when not given, are the tuning tool's (ictl.tune with T, form, null_bound) times
-        `envelope_scale`; loop_period defaults to `period`, so the sampled-loop check runs. The
+    gains: the law's keyword arguments (a namespace: sweep "gains.K_D"); with a `rotation` dict
+        among them, the pose law. The stiffness law's M_P and M_D, when not given, are the tuning
+        tool's (ictl.tune with T, form, null_bound, and for the pose law rotation_bound = M_R + M_W)
+        times `envelope_scale`; loop_period defaults to `period`, so the sampled-loop check runs. The
         adaptive law's theta_d0 and theta_k0 default to the model's, plus `tool_error` on
         theta_k0 (the tool guessed that much long).
     reference: ("hold", {"x": ...}), ("line", {...}), ("waypoints", ...), ("move", ...) or
@@ -131,13 +137,13 @@ class ArmScenario:
         "reference.omega").
     environment: None (free space) or ("plane", {"point", "normal", "k_e"}).
     q0, duration, period, sensor (a dict of ictl.Sensor's fields), rate_limit, loop ("library" or
-        "mujoco"), mujoco_timestep, step: as ictl.simulate takes them."""
+        "mujoco"), mujoco_timestep, step, orientation: as ictl.simulate takes them."""
 
     def __init__(self, name, *, law, gains, reference, q0, duration, urdf=None, mjcf=None,
                  base, tip, tool=(0.0, 0.0, 0.0), below_tip="merge", armature=None,
                  tool_axis=(0.0, 0.0, 1.0), environment=None, period=None, sensor=None,
                  rate_limit=None, loop="library", mujoco_timestep=1e-4, step=1e-4,
-                 envelope_scale=1.0, tool_error=0.0):
+                 envelope_scale=1.0, tool_error=0.0, orientation=None):
         if (urdf is None) == (mjcf is None):
             raise ValueError("ArmScenario: give the arm's urdf or its mjcf (one of them)")
         if law not in ("stiffness", "adaptive"):
@@ -162,6 +168,7 @@ class ArmScenario:
         self.step = step
         self.envelope_scale = envelope_scale
         self.tool_error = tool_error
+        self.orientation = list(orientation) if orientation is not None else None
 
     def copy(self):
         return copy.deepcopy(self)
@@ -187,8 +194,16 @@ class ArmScenario:
         g = dict(vars(self.gains))
         if self.law == "stiffness":
             if "M_P" not in g and "M_D" not in g:
+                rot = {}
+                if g.get("rotation") is not None:  # the pose law's budget M_R + M_W
+                    r = dict(g["rotation"])
+                    for k in ("M_R", "M_W"):
+                        if k not in r:
+                            raise ValueError(f"ArmScenario: rotation['{k}'] was not set")
+                    b = r["M_R"] + r["M_W"]
+                    rot = dict(rotation_bound=b, rotation_split=r["M_W"] / b)
                 env = _ictl.tune(model, T=g["T"], form=g.get("form", "sp-sd"),
-                                 null_bound=g.get("null_bound", 0.0))
+                                 null_bound=g.get("null_bound", 0.0), **rot)
                 g["M_P"] = self.envelope_scale * env["M_P"]
                 g["M_D"] = self.envelope_scale * env["M_D"]
             if self.period and "loop_period" not in g:
@@ -232,4 +247,5 @@ class ArmScenario:
         return simulate(law, self.build_reference(), q0=self.q0, duration=self.duration,
                         environment=self.build_environment(), period=self.period, sensor=sensor,
                         rate_limit=self.rate_limit, mujoco=mujoco,
-                        mujoco_timestep=self.mujoco_timestep, step=self.step, columns=columns)
+                        mujoco_timestep=self.mujoco_timestep, step=self.step, columns=columns,
+                        orientation=self.orientation)

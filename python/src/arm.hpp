@@ -5,10 +5,13 @@
 
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "ictl/controllers/adaptive_impedance.hpp"
+#include "ictl/controllers/pose_stiffness.hpp"
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/controllers/saturating_stiffness.hpp"
+#include "ictl/core/pose.hpp"
 #include "ictl/environment/space_environment.hpp"
 #include "ictl/saturation/functions.hpp"
 #include "ictl/sim/measurement_model.hpp"
@@ -28,6 +31,7 @@ struct ArmRunArgs {
   std::string mujoco;  ///< a URDF or MJCF file for MuJoCo as the plant ("" : the library's)
   double mujoco_timestep = 1e-4;  ///< MuJoCo's step for a URDF (an MJCF sets its own)
   bool columns = true;
+  py::handle orientation;  ///< a pose law's q_d (w, x, y, z) held; None: the tool's at q0
 };
 
 template <int N>
@@ -35,6 +39,23 @@ using ChainStiffness =
     SaturatingStiffnessController<Chain<N>, LinearTanhSaturation<double>, HardSaturation<double>>;
 template <int N, class Potential>
 using ChainAdaptive = AdaptiveImpedanceController<Chain<N>, Potential>;
+// The pose laws (rotation= given), on chains of 6 and 7 joints.
+template <int N>
+using ChainPoseStiffness = SaturatingPoseStiffnessController<Chain<N>, LinearTanhSaturation<double>,
+                                                             HardSaturation<double>>;
+template <int N>
+using ChainAdaptivePose = AdaptivePoseImpedanceController<Chain<N>>;
+
+/// A law whose reference is the pose (built with rotation=).
+template <class Law>
+constexpr bool is_pose_law = std::is_same_v<typename Law::Reference, PoseReference<double>>;
+
+/// What ictl.simulate runs: a law object of the module with the model it was built on.
+struct LawBase {
+  virtual ~LawBase() = default;
+  virtual py::tuple simulate(const ArmRunArgs& a) const = 0;
+  ModelPtr model;  ///< what it was built on: the plant of ictl.simulate unless told
+};
 
 /// (columns, summary) of the run of `law` as `a` says (defined for the chain laws in arm.cpp).
 template <class Law>
@@ -49,6 +70,10 @@ constexpr bool is_chain_law<ChainAdaptive<N, PdPotential<double, 3>>> = N == 3 |
 template <int N>
 constexpr bool is_chain_law<ChainAdaptive<N, TanhPotential<double, 3>>> =
     N == 3 || N == 6 || N == 7;
+template <int N>
+constexpr bool is_chain_law<ChainPoseStiffness<N>> = N == 6 || N == 7;
+template <int N>
+constexpr bool is_chain_law<ChainAdaptivePose<N>> = N == 6 || N == 7;
 
 /// simulate_arm for a chain's law; a TypeError for the closed forms.
 template <class Law>

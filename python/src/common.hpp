@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace ictl::python {
 
@@ -57,6 +59,20 @@ Eigen::Matrix<double, N, 1> vec(py::handle obj, const char* name, bool broadcast
   }
   v = Eigen::Map<const Eigen::Matrix<double, N, 1>>(a.data());
   return v;
+}
+
+/// obj as an orientation: a unit quaternion (w, x, y, z), to 1e-6 (numpy's rounding passes, a
+/// quaternion that was never normalised does not); anything else is a ValueError naming it.
+inline Eigen::Quaterniond quaternion(py::handle obj, const char* name) {
+  const Eigen::Vector4d v = vec<4>(obj, name);
+  const double n = v.norm();
+  if (!(std::abs(n - 1) <= 1e-6)) {
+    throw py::value_error(std::string(name) +
+                          " must be a unit quaternion (w, x, y, z), got one of "
+                          "norm " +
+                          std::to_string(n));
+  }
+  return Eigen::Quaterniond(v(0), v(1), v(2), v(3));
 }
 
 /// A fixed-size vector as a new numpy array.

@@ -58,6 +58,11 @@ scara() or chain().)")
       .def("jacobian_bound", &ModelBase::jacobian_bound, "B_J of Property 2 (None if absent)")
       .def("dynamic_parameters", &ModelBase::dynamic_parameters, "theta_d (None if absent)")
       .def("kinematic_parameters", &ModelBase::kinematic_parameters, "theta_k (None if absent)")
+      .def("orientation", &ModelBase::orientation, py::arg("q"),
+           "The tool frame's orientation R(q) as a unit quaternion (w, x, y, z), base frame: a "
+           "pose law's q_d (None for the papers' closed forms, which have no tool frame)")
+      .def("angular_jacobian", &ModelBase::angular_jacobian, py::arg("q"),
+           "J_w(q), 3 x n: the tool frame's angular velocity w = J_w qd (None without a frame)")
       .def("__repr__", [](const ModelBase& b) {
         return "<ictl.Model " + b.name() + ": " + std::to_string(b.dof()) + " joints, task of " +
                std::to_string(b.task_dim()) + ">";

@@ -38,6 +38,8 @@ struct ModelBase {
   virtual py::object jacobian_bound() const = 0;  ///< None where the model has no B_J
   virtual py::object dynamic_parameters() const = 0;
   virtual py::object kinematic_parameters() const = 0;
+  virtual py::object orientation(py::handle q) const = 0;       ///< None without a tool frame
+  virtual py::object angular_jacobian(py::handle q) const = 0;  ///< None without a tool frame
 };
 
 template <class T, class = void>
@@ -50,6 +52,13 @@ struct has_parameters : std::false_type {};
 template <class T>
 struct has_parameters<T, std::void_t<decltype(std::declval<const T&>().dynamic_parameters())>>
     : std::true_type {};
+
+template <class T, class = void>
+struct has_orientation : std::false_type {};
+template <class T>
+struct has_orientation<
+    T, std::void_t<decltype(std::declval<const T&>().orientation(std::declval<const T&>().workspace(
+           std::declval<typename T::JointVector>())))>> : std::true_type {};
 
 template <class M>
 struct ModelOf final : ModelBase {
@@ -101,6 +110,21 @@ struct ModelOf final : ModelBase {
   py::object kinematic_parameters() const override {
     if constexpr (has_parameters<M>::value) {
       return to_numpy(model.kinematic_parameters());
+    } else {
+      return py::none();
+    }
+  }
+  py::object orientation(py::handle q) const override {
+    if constexpr (has_orientation<M>::value) {
+      const Eigen::Quaterniond r(model.orientation(ws(q)));
+      return to_numpy(Eigen::Vector4d(r.w(), r.x(), r.y(), r.z()));
+    } else {
+      return py::none();
+    }
+  }
+  py::object angular_jacobian(py::handle q) const override {
+    if constexpr (has_orientation<M>::value) {
+      return to_numpy_2d(model.angular_jacobian(ws(q)));
     } else {
       return py::none();
     }

@@ -209,6 +209,147 @@ def test_a_sweep_of_an_arm_in_threads_and_on_dask():
     assert d == t
 
 
+ROTATION = dict(K_R=100, K_W=5, M_R=3, M_W=1)
+
+
+def test_the_pose_stiffness_law_from_python(arm):
+    # The envelope with 4 N m of every joint's headroom given to the rotation.
+    e0 = ictl.tune(arm, T=T, null_bound=1.0)
+    e = ictl.tune(arm, T=T, null_bound=1.0, rotation_bound=4.0, rotation_split=0.25)
+    assert e["M_R"] == 3 and e["M_W"] == 1 and np.allclose(e["T_position"], np.array(T) - 4)
+    assert (e["M_P"] < e0["M_P"]).all() and e["design"]["sufficient"]
+    g = dict(K_P=1500, K_D=100, T=T, M_P=e["M_P"], M_D=e["M_D"], null_damping=20,
+             null_bound=1.0)
+    pose = ictl.SaturatingStiffness(arm, **g, rotation=ROTATION)
+    assert pose.rotational_bound == 4 and ictl.SaturatingStiffness(arm, **g).rotational_bound is None
+    # Without rotational gains it is the position law designed against T - (M_R + M_W).
+    still = ictl.SaturatingStiffness(arm, **g, rotation=dict(ROTATION, K_R=0, K_W=0))
+    reduced = ictl.SaturatingStiffness(arm, **dict(g, T=e["T_position"]))
+    rng = np.random.default_rng(4)
+    for _ in range(50):
+        q, qd = np.array(Q0) + 0.3 * rng.standard_normal(6), rng.standard_normal(6)
+        x = arm.position(q)
+        x_d = x + 0.05 * rng.standard_normal(3)
+        q_d = rng.standard_normal(4)
+        q_d /= np.linalg.norm(q_d)
+        assert np.allclose(still.step(q, qd, x, 0, x_d, q_d=q_d), reduced.step(q, qd, x, 0, x_d),
+                           rtol=0, atol=1e-12)
+    out = pose.evaluate(Q0, np.zeros(6), arm.position(Q0), 0, arm.position(Q0),
+                        q_d=arm.orientation(Q0))
+    assert np.allclose(out["e_R"], 0) and np.allclose(out["m_R"], 0) and out["status"] == "ok"
+    # The press with the tool's orientation at q0 held, beside the position law on the same scene.
+    x0 = arm.position(Q0)
+    table = ictl.plane(x0 - [0, 0, 0.02], [0, 0, 1], 2e4)
+    ref = ictl.hold(x0 - [0, 0, 0.03])
+    held = ictl.simulate(pose, ref, q0=Q0, duration=3.0, environment=table, period=1e-3)
+    free = ictl.simulate(ictl.SaturatingStiffness(arm, **g), ref, q0=Q0, duration=3.0,
+                         environment=table, period=1e-3, columns=False).summary
+    s, c = held.summary, held.columns
+    for name in ("qdw", "qdx", "qdy", "qdz", "eo1", "me3", "mR1"):
+        assert name in c, name
+    assert np.allclose(c["qdw"], arm.orientation(Q0)[0])
+    # Measured: 1.74 against 5.88 degrees of tilt, 0.14 degrees from the target at 3 s.
+    assert s["tilt_max"] < 0.5 * free["tilt_max"] and s["angle_end"] < math.radians(0.5)
+    assert s["margin"] > 0 and not s["diverged"] and "angle_max" not in free
+    # The 5-row task: only the direction of the tool's z axis held; a target rolled about that
+    # axis is the same target.
+    tilt = ictl.SaturatingStiffness(arm, **g, rotation=dict(ROTATION, axis=[0, 0, 1]))
+    w, x, y, z = arm.orientation(Q0)
+    rolled = [w * 0.6 - z * 0.8, x * 0.6 + y * 0.8, y * 0.6 - x * 0.8, z * 0.6 + w * 0.8]
+    for q_target in (arm.orientation(Q0), rolled):  # q0 (cos, 0, 0, sin) about its own z
+        out = tilt.evaluate(Q0, np.zeros(6), x0, 0, x0, q_d=q_target)
+        assert np.linalg.norm(out["e_R"]) < 1e-12
+    assert np.linalg.norm(pose.evaluate(Q0, np.zeros(6), x0, 0, x0, q_d=rolled)["e_R"]) > 1
+
+
+def test_what_the_pose_laws_reject(arm):
+    g = dict(K_P=1500, K_D=100, T=T, M_P=20, M_D=8)
+    with pytest.raises(ValueError, match=r"rotation\['K_W'\] was not set"):
+        ictl.SaturatingStiffness(arm, **g, rotation=dict(K_R=1, M_R=3, M_W=1))
+    with pytest.raises(ValueError, match="no parameter 'k_r'"):
+        ictl.SaturatingStiffness(arm, **g, rotation=dict(ROTATION, k_r=1))
+    with pytest.raises(ValueError, match="M_R"):
+        ictl.SaturatingStiffness(arm, **g, rotation=dict(ROTATION, M_R=-1))
+    with pytest.raises(ValueError, match="must exceed the rotational bound"):
+        ictl.SaturatingStiffness(arm, **g, rotation=dict(ROTATION, M_R=30))
+    with pytest.raises(TypeError, match="a chain of 6 or 7 joints"):
+        ictl.SaturatingStiffness(ictl.scara(), K_P=100, K_D=10, T=[50, 50, 50], M_P=5, M_D=2,
+                                 rotation=ROTATION)
+    with pytest.raises(ValueError, match="rotation_bound"):
+        ictl.tune(ictl.scara(), T=[150, 15, 130], rotation_bound=1.0)
+    with pytest.raises(ValueError, match="no headroom"):
+        ictl.tune(arm, T=T, rotation_bound=25.0)
+    pose = ictl.SaturatingStiffness(arm, **g, rotation=ROTATION)
+    position = ictl.SaturatingStiffness(arm, **g)
+    x = arm.position(Q0)
+    with pytest.raises(ValueError, match="q_d.*required"):
+        pose.step(Q0, np.zeros(6), x, 0, x)
+    with pytest.raises(ValueError, match="unit quaternion"):
+        pose.step(Q0, np.zeros(6), x, 0, x, q_d=[2, 0, 0, 0])
+    with pytest.raises(ValueError, match="tool point only"):
+        position.step(Q0, np.zeros(6), x, 0, x, q_d=[1, 0, 0, 0])
+    with pytest.raises(ValueError, match="tool point only"):
+        ictl.simulate(position, ictl.hold(x), q0=Q0, duration=0.1, orientation=[1, 0, 0, 0])
+    with pytest.raises(ValueError, match="orientation must be a unit quaternion"):
+        ictl.simulate(pose, ictl.hold(x), q0=Q0, duration=0.1, orientation=[1, 1, 0, 0])
+    assert ictl.scara().orientation([0, 0, 0]) is None
+
+
+PANDA = os.path.join(ictl.model_dir(), "urdf", "panda.urdf")
+PANDA_Q0 = [0, -math.pi / 4, 0, -3 * math.pi / 4, 0, math.pi / 2, math.pi / 4]
+PANDA_T = [87, 87, 87, 87, 12, 12, 12]
+
+
+def adaptive_pose(model, **rotation):
+    th = model.dynamic_parameters()
+    return ictl.AdaptiveImpedance(
+        model, K_P=3000, M_d=2, B_d=60, K_d=150, K_D=400, Gamma_d=1e-3 * (th**2 + 1e-6),
+        Gamma_k=0.1, Lambda_k=250, lambda_=10, lambda_a=1 / 60, theta_d0=th,
+        theta_k0=model.kinematic_parameters(), torque_limit=PANDA_T, posture=PANDA_Q0,
+        posture_stiffness=10, posture_damping=3,
+        rotation=dict(dict(M_d=0.05, B_d=1.5, K_d=5, K_P=75, K_D=10), **rotation))
+
+
+def test_the_adaptive_pose_law_from_python():
+    # The Panda with a 10 cm tool (the gains of panda_impedance_tool_pose), asked to turn its tool
+    # by 10 degrees about the base's x axis and to move 2 cm up, at 1 kHz behind the rate limit.
+    panda = ictl.chain(ictl.load_urdf(PANDA, "panda_link0", "panda_link8", [0, 0, 0.1]))
+    law = adaptive_pose(panda)
+    x0, (w, x, y, z) = panda.position(PANDA_Q0), panda.orientation(PANDA_Q0)
+    c, s = math.cos(math.radians(5)), math.sin(math.radians(5))
+    q_d = [c * w - s * x, c * x + s * w, c * y - s * z, c * z + s * y]  # (c, s, 0, 0) q0
+    out = law.evaluate(PANDA_Q0, np.zeros(7), x0, 0, x0, q_d=[w, x, y, z])
+    assert np.allclose(out["e_R"], 0) and out["status"] == "ok"
+    e = law.evaluate(PANDA_Q0, np.zeros(7), x0, 0, x0, q_d=q_d)["e_R"]
+    assert np.allclose(e, [math.radians(10), 0, 0], atol=1e-9)  # base frame, R_d = exp([e]x) R
+    run = ictl.simulate(law, ictl.hold(x0 + [0, 0, 0.02]), q0=PANDA_Q0, duration=2.0,
+                        orientation=q_d, period=1e-3, rate_limit=1000, columns=False)
+    sm = run.summary
+    # Measured: 10 degrees at the start, 7e-5 degrees at 2 s; 9 um from x_d over the last second.
+    assert math.isclose(sm["angle_max"], math.radians(10), rel_tol=1e-9)
+    assert sm["angle_end"] < 1e-4 and sm["error_tail"] < 1e-4 and sm["margin"] > 0
+    with pytest.raises(ValueError, match="K_D"):
+        adaptive_pose(panda, K_D=0.04)  # K_D > M_d on the rotation
+    with pytest.raises(ValueError, match=r"rotation\['K_P'\] was not set"):
+        ictl.AdaptiveImpedance(panda, **{**law_args(panda), "rotation": dict(M_d=1, B_d=1,
+                                                                             K_d=1, K_D=2)})
+    with pytest.raises(ValueError, match="q_d.*required"):
+        law.step(PANDA_Q0, np.zeros(7), x0, 0, x0, dt=1e-3)
+    with pytest.raises(ValueError, match="contact moment"):
+        adaptive_position(panda).step(PANDA_Q0, np.zeros(7), x0, 0, x0, dt=1e-3, me=0.0)
+
+
+def law_args(model):
+    th = model.dynamic_parameters()
+    return dict(K_P=3000, M_d=2, B_d=60, K_d=150, K_D=400, Gamma_d=1e-3 * (th**2 + 1e-6),
+                Gamma_k=0.1, Lambda_k=250, lambda_=10, lambda_a=1 / 60, theta_d0=th,
+                theta_k0=model.kinematic_parameters(), torque_limit=PANDA_T)
+
+
+def adaptive_position(model):
+    return ictl.AdaptiveImpedance(model, **law_args(model))
+
+
 @pytest.mark.skipif(not ictl.have_mujoco, reason="needs MuJoCo")
 def test_mujoco_and_the_library_plant_agree_on_the_press():
     lib = press_scenario(duration=1.0).run(columns=False).summary

@@ -15,11 +15,18 @@
 // R_d is the reference's q_d (PoseReference); like x_d it is a set point of the law: w_d and wd_d
 // are not used.
 //
+// The 5-row task (RotationTask::tilt, for a tool whose roll does not matter): only the direction
+// a = R(q) s of a tool axis s is held at a_d = R_d s, with e = tilt_error(a_d, a)
+// (core/rotation.hpp, the shortest rotation from a to a_d, |e| = angle(a, a_d)) and the damping on
+// w_perp = w - (a . w) a, the angular velocity that tilts the axis; the roll about a is left to the
+// null-space term.
+//
 // Stability (x_d and R_d set points): V = V (29) + U_R(|e|), U_R(a) = int_0^a sigma_R(k_R r) dr.
 // With dR/dt = [w]x R and R_d constant, d|e|/dt = -(e / |e|) . w, so the power w . sigma_R e/|e| of
 // the rotational stiffness cancels dU_R/dt, and dV/dt is (29)'s minus sigma_W(k_W |w|) |w| <= 0
 // (docs/theory.md, "The pose"). At |e| = pi the short way is ambiguous; U_R is at its maximum
-// there and V still does not increase.
+// there and V still does not increase. The tilt task: da/dt = w x a gives d|e|/dt = -(e / |e|) . w
+// as well, and the damping's power is -sigma_W(k_W |w_perp|) |w_perp| <= 0.
 #pragma once
 
 #include <array>
@@ -33,8 +40,12 @@
 
 namespace ictl {
 
+/// Which rotational rows a pose law holds: the whole orientation (3 rows, a 6-row task) or the
+/// direction of one tool axis (2 rows, a 5-row task: the roll about the axis is free).
+enum class RotationTask { full, tilt };
+
 /// The pose law for a model with, beside the position law's members, orientation(ws),
-/// angular_jacobian(ws) and prismatic(i) (ictl::ChainModel).
+/// angular_jacobian(ws) and prismatic_joints() (ictl::ChainModel).
 template <class Model, class SatP = LinearTanhSaturation<typename Model::Scalar>,
           class SatD = HardSaturation<typename Model::Scalar>>
 class SaturatingPoseStiffnessController {
@@ -55,8 +66,10 @@ class SaturatingPoseStiffnessController {
   /// The rotational gains, unset until given; with k_R = k_W = 0 the moment is zero and the
   /// command is the position law's.
   struct RotationGains {
-    Scalar K_R = detail::unset<Scalar>();  ///< k_R >= 0 [N m/rad]
-    Scalar K_W = detail::unset<Scalar>();  ///< k_W >= 0 [N m s/rad]
+    Scalar K_R = detail::unset<Scalar>();    ///< k_R >= 0 [N m/rad]
+    Scalar K_W = detail::unset<Scalar>();    ///< k_W >= 0 [N m s/rad]
+    RotationTask task = RotationTask::full;  ///< the whole orientation, or the tilt of `axis`
+    Vec3 axis = Vec3::UnitZ();               ///< the tilt task's tool axis s (tool frame)
   };
 
   struct Output : Position::Output {
@@ -71,8 +84,9 @@ class SaturatingPoseStiffnessController {
   /// \param rotation k_R, k_W
   /// \param s_R      the rotational stiffness's saturation (bound M_R on its moment's norm)
   /// \param s_W      the rotational damping's saturation (bound M_W)
-  /// \throws std::invalid_argument for an unset or invalid k_R or k_W, T_i <= M_R + M_W on a
-  ///         revolute joint, or a position design that fails against T' (the message says which)
+  /// \throws std::invalid_argument for an unset or invalid k_R or k_W, a tilt axis that is zero or
+  ///         not finite, T_i <= M_R + M_W on a revolute joint, or a position design that fails
+  ///         against T' (the message says which)
   SaturatingPoseStiffnessController(const Model& model, const typename Position::Gains& gains,
                                     const std::array<SatP, M>& s_P, const std::array<SatD, M>& s_D,
                                     const RotationGains& rotation, const SatP& s_R, const SatD& s_W)
@@ -88,6 +102,12 @@ class SaturatingPoseStiffnessController {
     detail::require_non_negative(where, "K_W", rotation.K_W);
     detail::require_finite(where, "K_R", rotation.K_R);
     detail::require_finite(where, "K_W", rotation.K_W);
+    if (rotation.task == RotationTask::tilt) {
+      if (!detail::all_finite(rotation.axis) || !(rotation.axis.norm() > Scalar(0))) {
+        detail::fail(where, ": the tilt task's axis must be a finite non-zero vector");
+      }
+      rot_.axis = rotation.axis.normalized();
+    }
     const Scalar w_max = std::sqrt(Scalar(N)) * gains.bounds.qd;  // |J_w qd| <= sqrt(n) |qd|_inf
     if (!std::isfinite(rotation.K_R * Scalar(M_PI) + rotation.K_W * w_max)) {
       detail::fail(where, ": K_R = ", rotation.K_R, " and K_W = ", rotation.K_W,
@@ -122,8 +142,15 @@ class SaturatingPoseStiffnessController {
       return safe(ws, ControlStatus::invalid_measurement);
     }
     const Matrix<Scalar, 3, N> Jw = model.angular_jacobian(ws);
-    out.e_R = orientation_error(ref.q_d, Eigen::Quaternion<Scalar>(model.orientation(ws)));
-    const Vec3 w = Jw * m.qd;
+    const Mat3 R = model.orientation(ws);
+    Vec3 w = Jw * m.qd;
+    if (rot_.task == RotationTask::full) {
+      out.e_R = orientation_error(ref.q_d, Eigen::Quaternion<Scalar>(R));
+    } else {
+      const Vec3 a = R * rot_.axis;
+      out.e_R = tilt_error<Scalar>(ref.q_d.normalized() * rot_.axis, a);
+      w -= a.dot(w) * a;  // w_perp: the roll about a is not damped here
+    }
     out.m_R = moment(out.e_R, w);
     const JointVector u = out.u + Jw.transpose() * out.m_R;
     if (!detail::all_of(detail::all_finite(out.m_R), detail::all_finite(u))) {
@@ -193,19 +220,11 @@ class SaturatingPoseStiffnessController {
 
   JointVector clip(const JointVector& u) const noexcept { return u.cwiseMax(-T_).cwiseMin(T_); }
 
-  // The position law's gains with T'_i = T_i - (M_R + M_W) on each revolute joint.
+  // The position law's gains with T' (pose_position_limits).
   static typename Position::Gains reduced(const Model& model, typename Position::Gains g,
                                           const SatP& s_R, const SatD& s_W) {
-    const Scalar b = s_R.bound() + s_W.bound();
-    for (int i = 0; i < N; ++i) {
-      if (!model.prismatic(i) && !std::isnan(g.T(i))) {  // an unset T_i: the position law says so
-        if (!(g.T(i) > b)) {
-          detail::fail("ictl::SaturatingPoseStiffnessController: T_", i + 1, " = ", g.T(i),
-                       " must exceed the rotational bound M_R + M_W = ", b);
-        }
-        g.T(i) -= b;
-      }
-    }
+    g.T = pose_position_limits<Scalar, N>(g.T, s_R.bound() + s_W.bound(), model.prismatic_joints(),
+                                          "ictl::SaturatingPoseStiffnessController");
     return g;
   }
 

@@ -21,6 +21,8 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "ictl/core/linalg.hpp"
 #include "ictl/core/types.hpp"
@@ -338,6 +340,106 @@ StiffnessEnvelope<Scalar, N, M> stiffness_envelope(
   for (int i = 0; i < N; ++i) {
     e.margin(i) = T(i) - B_g(i) - null_bound - B_J(i) * e.design.demand;
   }
+  return e;
+}
+
+namespace detail {
+/// A model with a pose (ictl::ChainModel): prismatic_joints() says which joints T' leaves whole.
+template <class T, class = void>
+struct has_prismatic_joints : std::false_type {};
+template <class T>
+struct has_prismatic_joints<T, std::void_t<decltype(std::declval<const T&>().prismatic_joints())>>
+    : std::true_type {};
+}  // namespace detail
+
+/// The pose law's budget (beyond the paper): T'_i = T_i - b on every revolute joint and T_i on a
+/// prismatic one, with b = M_R + M_W the largest norm of the rotational moment (each revolute
+/// entry of J_w^T m is z_i . m, at most |m|; a prismatic joint's is 0). The position part is
+/// designed against T'. One place for it: the pose law and pose_stiffness_envelope use it.
+/// \throws std::invalid_argument naming the joint when T_i <= b on a revolute joint
+template <typename Scalar, int N>
+Vector<Scalar, N> pose_position_limits(const Vector<Scalar, N>& T, Scalar b,
+                                       const std::array<bool, N>& prismatic, const char* where) {
+  Vector<Scalar, N> T1 = T;
+  for (int i = 0; i < N; ++i) {
+    if (prismatic[static_cast<std::size_t>(i)] || std::isnan(T(i))) {
+      continue;  // an unset T_i: the position law names it
+    }
+    if (!(T(i) > b)) {
+      detail::fail(where, ": T_", i + 1, " = ", T(i),
+                   " must exceed the rotational bound M_R + M_W = ", b);
+    }
+    T1(i) -= b;
+  }
+  return T1;
+}
+
+/// The torque envelope of the pose law: the rotational bound b = M_R + M_W the user gives (with
+/// M_W = rho_R b), and the position part's envelope against T' = T - b (pose_position_limits).
+/// b is the user's weighting of the two parts: every N m given to the rotation is taken from each
+/// revolute joint's headroom and the position bounds shrink with it; largest_rotation_bound is the
+/// b that would leave the position part nothing.
+template <typename Scalar, int N, int M>
+struct PoseStiffnessEnvelope {
+  StiffnessEnvelope<Scalar, N, M> position;   ///< M_P, M_D against T'; margin: T_i - max |u_i|
+  Scalar M_R = Scalar(0);                     ///< the rotational stiffness's bound [N m]
+  Scalar M_W = Scalar(0);                     ///< the rotational damping's bound [N m]
+  Scalar largest_rotation_bound = Scalar(0);  ///< min_revolute T_i - B_gi - B_n
+  Vector<Scalar, N> T_position = Vector<Scalar, N>::Zero();  ///< T'
+
+  std::string report() const {
+    std::ostringstream os;
+    os.precision(5);
+    os << "rotation: M_R = " << M_R << ", M_W = " << M_W << " N m (M_R + M_W = " << M_R + M_W
+       << " of at most " << largest_rotation_bound << ", budgeted on every revolute joint); "
+       << "position, against T - (M_R + M_W): " << position.report();
+    return os.str();
+  }
+};
+
+/// \param T, B_g, B_J     limits and bounds, as stiffness_envelope takes them
+/// \param prismatic       which joints are prismatic (ChainModel::prismatic_joints())
+/// \param form            SP-SD (22) or SPD (24)
+/// \param weights, split  the position part's weights and split, as stiffness_envelope's
+/// \param rotation_bound  b = M_R + M_W >= 0 [N m]
+/// \param rotation_split  rho_R in [0, 1): the share of M_W in b
+/// \param epsilon         the relative margin, as stiffness_envelope's
+/// \param null_bound      B_n of a null-space term (0 for none)
+/// \throws std::invalid_argument for what stiffness_envelope rejects, a b that is negative, not
+///         finite or leaves a revolute joint no headroom (b >= T_i - B_gi - B_n), or rho_R out of
+///         [0, 1); the margins are against T.
+template <typename Scalar, int N, int M>
+PoseStiffnessEnvelope<Scalar, N, M> pose_stiffness_envelope(
+    const Vector<Scalar, N>& T, const Vector<Scalar, N>& B_g, const Vector<Scalar, N>& B_J,
+    const std::array<bool, N>& prismatic, StiffnessForm form, const Vector<Scalar, M>& weights,
+    const Vector<Scalar, M>& split, Scalar rotation_bound, Scalar rotation_split,
+    Scalar epsilon = default_envelope_margin<Scalar>(), Scalar null_bound = Scalar(0)) {
+  constexpr const char* where = "ictl::pose_stiffness_envelope";
+  detail::require_non_negative(where, "rotation_bound", rotation_bound);
+  detail::require_finite(where, "rotation_bound", rotation_bound);
+  if (!(rotation_split >= Scalar(0) && rotation_split < Scalar(1))) {
+    detail::fail(where, ": rotation_split = ", rotation_split, " must lie in [0, 1) (M_R > 0)");
+  }
+  PoseStiffnessEnvelope<Scalar, N, M> e;
+  e.largest_rotation_bound = std::numeric_limits<Scalar>::infinity();
+  for (int i = 0; i < N; ++i) {
+    if (!prismatic[static_cast<std::size_t>(i)]) {
+      e.largest_rotation_bound = std::min(e.largest_rotation_bound, T(i) - B_g(i) - null_bound);
+    }
+  }
+  for (int i = 0; i < N; ++i) {
+    if (!prismatic[static_cast<std::size_t>(i)] && !(T(i) > B_g(i) + null_bound + rotation_bound)) {
+      detail::fail(where, ": the rotational bound M_R + M_W = ", rotation_bound, " leaves joint ",
+                   i + 1, " no headroom (T_", i + 1, " = ", T(i), ", B_g", i + 1, " = ", B_g(i),
+                   null_bound > 0 ? ", and the null-space bound" : "", "); at most ",
+                   e.largest_rotation_bound, " N m");
+    }
+  }
+  e.T_position = pose_position_limits<Scalar, N>(T, rotation_bound, prismatic, where);
+  e.position = stiffness_envelope<Scalar, N, M>(e.T_position, B_g, B_J, form, weights, split,
+                                                epsilon, null_bound);
+  e.M_W = rotation_split * rotation_bound;
+  e.M_R = rotation_bound - e.M_W;
   return e;
 }
 

@@ -46,6 +46,24 @@ Vector<Scalar, 3> orientation_error(const Matrix<Scalar, 3, 3>& R_d,
   return orientation_error(Eigen::Quaternion<Scalar>(R_d), Eigen::Quaternion<Scalar>(R));
 }
 
+/// The tilt error of a 5-row pose task: the rotation vector of the shortest rotation taking the
+/// unit axis a to a_d (base frame), e = theta (a x a_d) / |a x a_d| with theta = angle(a, a_d) in
+/// [0, pi]; a rotation about a itself (the tool's roll) is no error. At theta = pi the direction
+/// is ambiguous and a fixed one perpendicular to a is returned. Inputs are normalised.
+template <typename Scalar>
+Vector<Scalar, 3> tilt_error(const Vector<Scalar, 3>& a_d, const Vector<Scalar, 3>& a) noexcept {
+  const Vector<Scalar, 3> u = a.normalized(), u_d = a_d.normalized();
+  Vector<Scalar, 3> v = u.cross(u_d);  // sin(theta) n
+  const Scalar s = v.norm(), c = u.dot(u_d);
+  if (s > Scalar(1e-12)) {
+    return (std::atan2(s, c) / s) * v;
+  }
+  if (c > Scalar(0)) {
+    return v;  // theta = s to rounding
+  }
+  return Scalar(M_PI) * u.unitOrthogonal();  // antiparallel: the short way is any way
+}
+
 /// exp([e]x): the rotation of rotation vector e (Rodrigues), the inverse of orientation_error.
 template <typename Scalar>
 Matrix<Scalar, 3, 3> rotation_of(const Vector<Scalar, 3>& e) noexcept {

@@ -157,7 +157,7 @@ struct PandaStiffnessSetup {
   PlaneSurface<double, 3> table;
   Path path;
   Eigen::Vector3d x_press;
-  std::optional<StiffnessEnvelope<double, 7, 3>> pose_envelope;
+  std::optional<PoseStiffnessEnvelope<double, 7, 3>> pose_envelope;
   std::optional<PoseLaw> pose_law;
   std::optional<PosePath> pose_path;
 
@@ -203,11 +203,12 @@ struct PandaStiffnessSetup {
         std::nullopt};
     if (s.pose) {
       // The position part's envelope against T' = T - (M_R + M_W) (every Panda joint revolute).
-      const Vector<double, 7> T1 = T - Vector<double, 7>::Constant(s.M_R + s.M_W);
-      const auto env1 = stiffness_envelope<double, 7, 3>(
-          T1, plant.gravity_bound(), plant.jacobian_bound(), StiffnessForm::sp_sd, s.weights,
-          Eigen::Vector3d::Constant(s.split), s.epsilon, s.null_bound);
-      const Eigen::Vector3d P1 = s.bound_scale * env1.M_P, D1 = s.bound_scale * env1.M_D;
+      const auto env1 = pose_stiffness_envelope<double, 7, 3>(
+          T, plant.gravity_bound(), plant.jacobian_bound(), plant.prismatic_joints(),
+          StiffnessForm::sp_sd, s.weights, Eigen::Vector3d::Constant(s.split), s.M_R + s.M_W,
+          s.M_W / (s.M_R + s.M_W), s.epsilon, s.null_bound);
+      const Eigen::Vector3d P1 = s.bound_scale * env1.position.M_P;
+      const Eigen::Vector3d D1 = s.bound_scale * env1.position.M_D;
       const std::array<Sat, 3> sp1 = {Sat(0.9 * P1(0), P1(0)), Sat(0.9 * P1(1), P1(1)),
                                       Sat(0.9 * P1(2), P1(2))};
       const std::array<SatD, 3> sd1 = {SatD(D1(0)), SatD(D1(1)), SatD(D1(2))};
@@ -215,7 +216,7 @@ struct PandaStiffnessSetup {
       r.K_R = s.K_R;
       r.K_W = s.K_W;
       setup.pose_envelope = env1;
-      setup.pose_law.emplace(plant, g, sp1, sd1, r, Sat(0.9 * s.M_R, s.M_R), SatD(s.M_W));
+      setup.pose_law.emplace(plant, g, sp1, sd1, r, Sat(0.9 * env1.M_R, env1.M_R), SatD(env1.M_W));
       setup.pose_path.emplace(setup.path,
                               Eigen::Quaterniond(plant.orientation(plant.workspace(s.q0))));
     }

@@ -79,7 +79,7 @@ struct PandaStiffnessSummary {
     guaranteed_margin =
         (torque.T - B_g - B_J * demand - Vector<double, 7>::Constant(s.null_bound + rotational))
             .minCoeff();
-    const auto& envelope = pose ? *setup.pose_envelope : setup.envelope;
+    const auto& envelope = pose ? setup.pose_envelope->position : setup.envelope;
     M_P = s.bound_scale * envelope.M_P;
     M_D = s.bound_scale * envelope.M_D;
     x_star = setup.x_press + (pose ? setup.pose_law->equilibrium(setup.table, setup.x_press)

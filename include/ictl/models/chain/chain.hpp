@@ -220,6 +220,8 @@ class ChainModel {
   const std::string& joint_name(int k) const { return joint_names_[k]; }
   const std::string& body_name(int k) const { return body_names_[k]; }
   bool prismatic(int k) const { return prismatic_[k]; }
+  /// Which joints are prismatic (what the pose law's budget T' leaves unreduced).
+  const std::array<bool, N>& prismatic_joints() const { return prismatic_; }
   const JointVector& lower_limits() const { return lower_; }
   const JointVector& upper_limits() const { return upper_; }
   const Friction& friction() const { return friction_; }
