@@ -3,7 +3,8 @@
 # writes results/<scenario>.csv and results/figures/*.png at the repository root, prints a summary.
 # Extra arguments go to ictl_reproduce (e.g. --clip, --step 1e-5, a scenario name). With MuJoCo
 # installed (it is, from Debian, unless the install fails), the runs on MuJoCo are added; with
-# urdfdom, the Franka Panda scenarios (ictl_reproduce_panda). With --sweeps (they take longer),
+# urdfdom, the Franka Panda scenarios (ictl_reproduce_panda) and the PUMA 560 from its URDF
+# (ictl_urdf_arm). With --sweeps (they take longer),
 # also the two example sweeps of the Python module (python/examples/sweep_*.py): tables
 # results/sweep_*.csv and maps results/figures/sweep_*.png.
 set -euo pipefail
@@ -32,6 +33,12 @@ fi
 if cmake --build "$build" -j2 --target ictl_reproduce_panda >/dev/null 2>&1; then
   echo
   "$build/examples/ictl_reproduce_panda" --out "$root/results"
+fi
+# A user's 6-joint arm from its URDF (the PUMA 560): both laws on the position and on the pose, on
+# the library's plant and on MuJoCo (urdf_arm_*.csv, puma560_*_pose.csv; needs urdfdom and MuJoCo).
+if cmake --build "$build" -j2 --target ictl_urdf_arm >/dev/null 2>&1; then
+  echo
+  "$build/examples/ictl_urdf_arm" "$root/models/urdf" "$root/results"
 fi
 echo
 "$root/scripts/render_figures.sh" "$root/results"

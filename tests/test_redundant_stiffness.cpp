@@ -742,6 +742,49 @@ TEST(PoseStiffness, TheRotationalPartIsValidated) {
   EXPECT_EQ(make(r, 2.0), "accepted");
 }
 
+// The sampled-loop check covers the rotational damping: k_W's rate is T lambda_max(M^-1 k_W J_w^T
+// J_w) at its worst configuration, and a k_W above its largest stable value is rejected by name.
+TEST(PoseStiffness, TheSampledLoopChecksTheRotationalDamping) {
+  Law::Gains g;
+  g.K_P = Vec3(1000, 1000, 1000);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = ictl::chains::panda_torque_limits();
+  g.loop_period = 1e-3;
+  PoseLaw::RotationGains r;
+  r.K_R = 30;
+  r.K_W = 2;
+  auto make = [&](const PoseLaw::RotationGains& rg) {
+    return PoseLaw(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), rg, Sat(1.8, 2.0), SatD(1.0));
+  };
+  const auto report = make(r).sampled_loop();
+  std::printf("%s\n", report.report().c_str());
+  const auto* kw = &report.findings.front();
+  for (const auto& f : report.findings) {
+    if (f.gain == "K_W") {
+      kw = &f;
+    }
+  }
+  ASSERT_EQ(kw->gain, "K_W");
+  EXPECT_EQ(kw->value, 2.0);
+  const auto ws = panda().workspace(kw->q);
+  const Eigen::Matrix<double, 3, 7> Jw = panda().angular_jacobian(ws);
+  const Eigen::Matrix<double, 7, 7> D = r.K_W * Jw.transpose() * Jw;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>> eig(
+      D, panda().inertia(ws));
+  EXPECT_NEAR(kw->rate, 1e-3 * eig.eigenvalues().maxCoeff(), 1e-6 * kw->rate);
+  EXPECT_EQ(report.findings.back().gain, "every damping together");
+  // Just above the largest stable k_W (2 / (T lambda) times it) the law is refused, just below not.
+  PoseLaw::RotationGains high = r, low = r;
+  high.K_W = 1.01 * kw->value * kw->stable_scale();
+  low.K_W = 0.99 * kw->value * kw->stable_scale();
+  const std::string refused = ictl_support::rejection([&] { (void)make(high); });
+  EXPECT_NE(refused.find("K_W"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("unstable"), std::string::npos) << refused;
+  // (below it, k_W alone is stable; together with K_D the loop may still fail: not asked here)
+  const auto lower = ictl_support::rejection([&] { (void)make(low); });
+  EXPECT_EQ(lower.find("K_W: T lambda"), std::string::npos) << lower;
+}
+
 // A q_d that is not a unit quaternion (to 10 %) gives the safe command: gravity within the limits.
 TEST(PoseStiffness, ACorruptedOrientationReferenceGivesTheSafeCommand) {
   Law::Gains g;

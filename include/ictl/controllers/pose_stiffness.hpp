@@ -113,6 +113,9 @@ class SaturatingPoseStiffnessController {
       detail::fail(where, ": K_R = ", rotation.K_R, " and K_W = ", rotation.K_W,
                    " overflow at the largest valid reading: lower them or bounds.qd");
     }
+    if (gains.loop_period > 0) {
+      detail::require_stable_sampled_loop(where, sampled_loop());
+    }
   }
 
   const Model& model() const { return position_.model(); }
@@ -142,16 +145,7 @@ class SaturatingPoseStiffnessController {
       return safe(ws, ControlStatus::invalid_measurement);
     }
     const Matrix<Scalar, 3, N> Jw = model.angular_jacobian(ws);
-    const Mat3 R = model.orientation(ws);
-    Vec3 w = Jw * m.qd;
-    if (rot_.task == RotationTask::full) {
-      out.e_R = orientation_error(ref.q_d, Eigen::Quaternion<Scalar>(R));
-    } else {
-      const Vec3 a = R * rot_.axis;
-      out.e_R = tilt_error<Scalar>(ref.q_d.normalized() * rot_.axis, a);
-      w -= a.dot(w) * a;  // w_perp: the roll about a is not damped here
-    }
-    out.m_R = moment(out.e_R, w);
+    rotational(ws, Jw, m.qd, ref.q_d, out.e_R, out.m_R);
     const JointVector u = out.u + Jw.transpose() * out.m_R;
     if (!detail::all_of(detail::all_finite(out.m_R), detail::all_finite(u))) {
       return safe(ws, ControlStatus::non_finite);
@@ -184,9 +178,25 @@ class SaturatingPoseStiffnessController {
   StaticAccuracy<Scalar, M> static_accuracy(const JointVector& q) const {
     return position_.static_accuracy(q);
   }
-  /// The position part's sampled-loop check (K_D, the null-space damping); the rotational
-  /// damping k_W is not in it yet.
-  SampledLoopReport<Scalar, N> sampled_loop() const { return position_.sampled_loop(); }
+  /// The sampled-loop check at the position gains' loop_period: the position part's findings (K_D,
+  /// the null-space damping), then k_W alone and every damping together (the constructor rejects
+  /// an unstable one). For set-up and analysis (it allocates), not the real-time path.
+  SampledLoopReport<Scalar, N> sampled_loop() const {
+    SampledLoopReport<Scalar, N> r = position_.sampled_loop();
+    if (!(r.period > 0) || !(rot_.K_W > 0)) {
+      return r;
+    }
+    SampledLoopSettings<Scalar, N> settings;
+    if (position_.gains().posture_stiffness > 0) {
+      settings.configurations.push_back(position_.gains().posture);
+    }
+    const auto qs = sampled_configurations(model(), settings);
+    int axis = 0;
+    r.findings.push_back(sampled_finding(RotationalPart{*this}, "K_W", r.period, qs, axis));
+    r.findings.back().value = rot_.K_W;
+    r.findings.push_back(sampled_finding(*this, "every damping together", r.period, qs, axis));
+    return r;
+  }
 
   template <class Row>
   void record(const Output& out, const State& s, Row& row) const {
@@ -219,6 +229,45 @@ class SaturatingPoseStiffnessController {
   }
 
   JointVector clip(const JointVector& u) const noexcept { return u.cwiseMax(-T_).cwiseMin(T_); }
+
+  // e and m of the rotational part at this reading: the one place the law computes them.
+  void rotational(const typename Model::Workspace& ws, const Matrix<Scalar, 3, N>& Jw,
+                  const JointVector& qd, const Eigen::Quaternion<Scalar>& q_d, Vec3& e,
+                  Vec3& m) const noexcept {
+    const Mat3 R = position_.model().orientation(ws);
+    Vec3 w = Jw * qd;
+    if (rot_.task == RotationTask::full) {
+      e = orientation_error(q_d, Eigen::Quaternion<Scalar>(R));
+    } else {
+      const Vec3 a = R * rot_.axis;
+      e = tilt_error<Scalar>(q_d.normalized() * rot_.axis, a);
+      w -= a.dot(w) * a;  // w_perp: the roll about a is not damped here
+    }
+    m = moment(e, w);
+  }
+
+  // The rotational part alone, J_w^T m, as sampled_finding evaluates a law (the check of k_W).
+  struct RotationalPart {
+    using Scalar = typename Model::Scalar;
+    static constexpr int N = SaturatingPoseStiffnessController::N;
+    static constexpr int M = SaturatingPoseStiffnessController::M;
+    using MeasurementType = typename SaturatingPoseStiffnessController::MeasurementType;
+    using Reference = typename SaturatingPoseStiffnessController::Reference;
+    using State = typename SaturatingPoseStiffnessController::State;
+    struct Out {
+      JointVector u;
+    };
+    const SaturatingPoseStiffnessController& law;
+    const Model& model() const { return law.model(); }
+    State initial_state(const MeasurementType& /*m*/) const { return State(); }
+    Out evaluate(const MeasurementType& m, const Reference& ref, const State& /*s*/) const {
+      const auto ws = law.model().workspace(m.q);
+      const Matrix<Scalar, 3, N> Jw = law.model().angular_jacobian(ws);
+      Vec3 e, moment;
+      law.rotational(ws, Jw, m.qd, ref.q_d, e, moment);
+      return Out{Jw.transpose() * moment};
+    }
+  };
 
   // The position law's gains with T' (pose_position_limits).
   static typename Position::Gains reduced(const Model& model, typename Position::Gains g,

@@ -33,6 +33,7 @@
 
 #include "ictl/core/linalg.hpp"
 #include "ictl/core/math.hpp"
+#include "ictl/core/pose.hpp"
 #include "ictl/core/types.hpp"
 #include "ictl/core/validate.hpp"
 
@@ -220,6 +221,9 @@ SampledLoopFinding<typename Law::Scalar, Law::N> sampled_finding(
     m.fe.setZero();
     typename Law::Reference ref;
     ref.x = m.x;
+    if constexpr (detail::is_pose_reference<typename Law::Reference>::value) {
+      ref.q_d = Eigen::Quaternion<Scalar>(model.orientation(ws));  // at rest on the pose too
+    }
     const typename Law::State state = law.initial_state(m);
     // D = -du/dqd at rest, by central differences (every saturation is in its linear part there).
     const Scalar h = Scalar(1e-6);

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -30,6 +32,13 @@ struct PoseMeasurement : Measurement<Scalar, N, 3> {
 };
 
 namespace detail {
+
+/// A pose law's reference: one with an orientation target q_d.
+template <class R, class = void>
+struct is_pose_reference : std::false_type {};
+template <class R>
+struct is_pose_reference<R, std::void_t<decltype(std::declval<const R&>().q_d)>> : std::true_type {
+};
 
 /// A reference orientation the real-time path accepts: finite, of norm within 10 % of 1 (it is
 /// normalised before use; anything farther is a corrupted reference, not a rounding error).

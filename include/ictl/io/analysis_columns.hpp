@@ -9,16 +9,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace ictl {
+#include "ictl/core/pose.hpp"
 
-namespace detail {
-// A pose law's reference (q_d).
-template <class R, class = void>
-struct is_pose_reference : std::false_type {};
-template <class R>
-struct is_pose_reference<R, std::void_t<decltype(std::declval<const R&>().q_d)>> : std::true_type {
-};
-}  // namespace detail
+namespace ictl {
 
 /// The pose tasks' columns (CONVENTIONS "Pose tasks"): the tool frame's orientation qw..qz of the
 /// plant at the measured q; for a pose law's reference its target qdw..qdz and the contact moment
