@@ -22,7 +22,7 @@
 #include "ictl/scenarios/panda_runner.hpp"
 #include "ictl/urdf/load.hpp"
 #ifdef ICTL_HAVE_MUJOCO
-#include "ictl/mujoco/plant.hpp"
+#include "ictl/mujoco/panda.hpp"
 #endif
 
 namespace {
@@ -84,16 +84,8 @@ void run(Runner runner, const sc::PandaChain& plant, const Law& law, const Env& 
   }
 #ifdef ICTL_HAVE_MUJOCO
   // The same 1 kHz loop on MuJoCo: the arm with its tool from panda_tool.xml, the same friction.
-  const auto limited = sc::panda_rate_limited(law, plant, q0);
-  const auto mj = ictl::mujoco::Model::from_file(paths.mjcf + "/panda_tool.xml");
-  ictl::mujoco::Plant<7, 3> mplant(mj, "tool_tip", Eigen::Matrix3d::Identity());
-  mplant.set_friction(ictl::chains::panda_friction());
-  mplant.set_state(q0, Vec7::Zero());
-  ictl::mujoco::RunSettings rs;
-  rs.duration = duration;
-  rs.steps_per_tick = 10;
-  ictl::mujoco::run(mplant, limited, env, traj, ictl::chains::panda_torque_limits(), rs,
-                    [&](const auto& sample) { observe(limited, sample); });
+  ictl::mujoco::run_panda(paths.mjcf + "/panda_tool.xml", plant, law, env, traj, q0, duration,
+                          observe);
 #else
   (void)paths;
 #endif

@@ -15,7 +15,7 @@
 #include "ictl/sim/run_report.hpp"
 #include "ictl/urdf/load.hpp"
 #ifdef ICTL_HAVE_MUJOCO
-#include "ictl/mujoco/plant.hpp"
+#include "ictl/mujoco/panda.hpp"
 #endif
 
 namespace {
@@ -213,6 +213,8 @@ TEST(PandaScenarios, ThePoseLawHoldsTheUnknownToolsOrientationOnTheCircle) {
 }
 
 #ifdef ICTL_HAVE_MUJOCO
+const std::string kPandaTool = std::string(ICTL_MODEL_DIR) + "/mjcf/panda_tool.xml";
+
 TEST(PandaScenarios, MuJoCoAndTheBuiltInPlantAgree) {
   // The press on MuJoCo (panda_tool.xml, the same friction) against the built-in plant, both in
   // the same 1 kHz loop. They differ in how a step treats the stiff contact and the friction:
@@ -221,21 +223,13 @@ TEST(PandaScenarios, MuJoCoAndTheBuiltInPlantAgree) {
   const sc::PandaStiffnessScenario s = sc::panda_stiffness_press();
   const StiffnessRun built_in = run_stiffness(s);
   const auto setup = sc::PandaStiffnessSetup::make(s, models());
-  const auto mj =
-      ictl::mujoco::Model::from_file(std::string(ICTL_MODEL_DIR) + "/mjcf/panda_tool.xml");
-  ictl::mujoco::Plant<7, 3> plant(mj, "tool_tip", Eigen::Matrix3d::Identity());
-  plant.set_friction(ictl::chains::panda_friction());
-  plant.set_state(s.q0, Vec7::Zero());
-  ictl::mujoco::RunSettings rs;
-  rs.duration = s.duration;
-  rs.steps_per_tick = 10;
   double dx = 0, fe_end = 0;
   Eigen::Index k = 0;
-  ictl::mujoco::run(plant, sc::panda_rate_limited(setup.law, setup.plant, s.q0), setup.table,
-                    setup.path, ictl::chains::panda_torque_limits(), rs, [&](const auto& sample) {
-                      dx = std::max(dx, (sample.measurement.x - built_in.x.col(k++)).norm());
-                      fe_end = sample.measurement.fe.norm();
-                    });
+  ictl::mujoco::run_panda(kPandaTool, setup.plant, setup.law, setup.table, setup.path, s.q0,
+                          s.duration, [&](const auto&, const auto& sample) {
+                            dx = std::max(dx, (sample.measurement.x - built_in.x.col(k++)).norm());
+                            fe_end = sample.measurement.fe.norm();
+                          });
   std::printf(
       "MuJoCo against the built-in plant: max |x_mj - x| = %.3g mm, final |f_e| %.6g vs "
       "%.6g N\n",
@@ -258,24 +252,15 @@ Gap mujoco_gap(const Law& law, const sc::PandaChain& plant, const Env& env, cons
                   x.push_back(sample.measurement.x);
                   z.push_back(plant.orientation(plant.workspace(sample.measurement.q)).col(2));
                 });
-  const auto mj =
-      ictl::mujoco::Model::from_file(std::string(ICTL_MODEL_DIR) + "/mjcf/panda_tool.xml");
-  ictl::mujoco::Plant<7, 3> mplant(mj, "tool_tip", Eigen::Matrix3d::Identity());
-  mplant.set_friction(ictl::chains::panda_friction());
-  mplant.set_state(q0, Vec7::Zero());
-  ictl::mujoco::RunSettings rs;
-  rs.duration = duration;
-  rs.steps_per_tick = 10;
   Gap g;
   std::size_t k = 0;
-  ictl::mujoco::run(mplant, sc::panda_rate_limited(law, plant, q0), env, traj,
-                    ictl::chains::panda_torque_limits(), rs, [&](const auto& sample) {
-                      const Vec3 zk =
-                          plant.orientation(plant.workspace(sample.measurement.q)).col(2);
-                      g.x = std::max(g.x, (sample.measurement.x - x[k]).norm());
-                      g.axis = std::max(g.axis, std::atan2(zk.cross(z[k]).norm(), zk.dot(z[k])));
-                      ++k;
-                    });
+  ictl::mujoco::run_panda(
+      kPandaTool, plant, law, env, traj, q0, duration, [&](const auto&, const auto& sample) {
+        const Vec3 zk = plant.orientation(plant.workspace(sample.measurement.q)).col(2);
+        g.x = std::max(g.x, (sample.measurement.x - x[k]).norm());
+        g.axis = std::max(g.axis, std::atan2(zk.cross(z[k]).norm(), zk.dot(z[k])));
+        ++k;
+      });
   EXPECT_EQ(k, x.size());
   return g;
 }
