@@ -650,6 +650,51 @@ TEST(PoseStiffness, VNeverIncreasesWithTheTiltTask) {
                               ictl::RotationTask::tilt);
 }
 
+// The equilibrium in contact with a moment, the generalisation of (26): on the 6-joint PUMA, with
+// x_d and R_d placed so that s_P(K_P xbar) = -f_e and e = e*(m_e), the law's command at rest is
+// exactly g + J_v^T f_e + J_w^T m_e, the torque that holds the arm against the contact.
+TEST(PoseStiffness, AtRestTheRotationalMomentBalancesTheContactMoment) {
+  Puma::JointVector q, T;
+  q << 0, -1.0, 0.5, 0, 1.0, 0;
+  T << 97.6, 186.4, 89.4, 24.2, 20.1, 21.3;
+  PoseLawOn<Puma>::Position::Gains g;
+  g.K_P = Vec3(800, 900, 1000);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = T;
+  PoseLawOn<Puma>::RotationGains r;
+  r.K_R = 40;
+  r.K_W = 2;
+  const Vec3 MP(20, 20, 20);
+  const PoseLawOn<Puma> law(puma(), g, sp(MP), sd(Vec3(10, 10, 10)), r, Sat(2.7, 3.0), SatD(1.0));
+  const auto ws = puma().workspace(q);
+  const Vec3 f_e(3, -2, -12);  // what the tool exerts on the environment
+  for (const Vec3& m_e : {Vec3(0.5, -0.3, 0.2), Vec3(0, 0, 2.9), Vec3(1.2, 2.0, -1.0)}) {
+    const Vec3 e = law.rotational_equilibrium(m_e);
+    ASSERT_TRUE(e.allFinite());
+    PoseLawOn<Puma>::MeasurementType m;
+    m.q = q;
+    m.qd.setZero();
+    m.x = puma().position(ws);
+    m.fe = f_e;
+    m.me = m_e;
+    PoseLawOn<Puma>::Reference ref;
+    Vec3 xbar;
+    for (int j = 0; j < 3; ++j) {
+      xbar(j) = Sat(0.9 * MP(j), MP(j)).inverse(-f_e(j)) / g.K_P(j);
+    }
+    ref.x = m.x - xbar;
+    ref.q_d = Eigen::Quaterniond(ictl::rotation_of<double>(e) * puma().orientation(ws));
+    const auto out = law.evaluate(m, ref, {});
+    const Puma::JointVector hold = puma().gravity(ws) + puma().jacobian(ws).transpose() * f_e +
+                                   puma().angular_jacobian(ws).transpose() * m_e;
+    EXPECT_LT((out.u - hold).cwiseAbs().maxCoeff(), 1e-9) << m_e.transpose();
+    EXPECT_LT((out.m_R - m_e).norm(), 1e-9);
+  }
+  // Beyond the stiffness's bound M_R = 3 N m no orientation balances the moment.
+  EXPECT_FALSE(law.rotational_equilibrium(Vec3(0, 3.0, 0)).allFinite());
+  EXPECT_EQ(law.rotational_equilibrium(Vec3::Zero()), Vec3::Zero());
+}
+
 // The tilt task ignores the roll of q_d about the tool axis; its e is the shortest rotation of
 // the axis, perpendicular to it; with the axis aligned it only damps the tilting velocity.
 TEST(PoseStiffness, TheTiltTaskIgnoresTheRollAboutTheToolAxis) {

@@ -172,6 +172,21 @@ class SaturatingPoseStiffnessController {
   TaskVector equilibrium(const Environment& env, const TaskVector& x_d) const {
     return position_.equilibrium(env, x_d);
   }
+  /// The rotational half of the equilibrium in contact (docs/theory.md, "The pose"): at rest the
+  /// rotational moment balances the contact moment m_e, sigma_R(k_R |e*|) e*/|e*| = m_e, so
+  /// e* = sigma_R^-1(|m_e|) / k_R m_e/|m_e| (R_d = exp([e*]x) R at rest). NaN when no rest exists:
+  /// |m_e| >= M_R, or k_R = 0 with m_e != 0. The tilt task balances m_e perpendicular to its axis
+  /// only; the roll part of m_e must vanish at rest (the roll is free), which the caller checks.
+  Vec3 rotational_equilibrium(const Vec3& m_e) const {
+    const Scalar b = m_e.norm();
+    if (!(b > Scalar(0))) {
+      return Vec3::Zero();
+    }
+    if (!(b < s_R_.bound()) || !(rot_.K_R > 0)) {
+      return Vec3::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+    }
+    return (s_R_.inverse(b) / rot_.K_R / b) * m_e;
+  }
   TaskVector proportional_action(const TaskVector& xbar) const {
     return position_.proportional_action(xbar);
   }
