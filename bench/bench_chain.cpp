@@ -199,7 +199,8 @@ void BM_Panda_Stiffness_Evaluate(benchmark::State& s) {
 BENCHMARK(BM_Panda_Stiffness_Evaluate);
 
 // The same law on the pose (controllers/pose_stiffness.hpp): the position law against T' plus the
-// rotational moment through J_w, on the same states, the orientation 0.2 rad off.
+// rotational moment through J_w, on the same states, the orientation 0.2 rad off; /0 holds the
+// whole orientation, /1 the 5-row tilt task (the tool's z axis).
 using PandaPoseStiffness = ictl::SaturatingPoseStiffnessController<Panda, Sat, SatD>;
 void BM_Panda_PoseStiffness_Evaluate(benchmark::State& s) {
   PandaPoseStiffness::Position::Gains g = panda_stiffness().gains();
@@ -208,6 +209,7 @@ void BM_Panda_PoseStiffness_Evaluate(benchmark::State& s) {
                                panda().orientation(panda().workspace(q7s[0])));
   rg.K_R = 30;
   rg.K_W = 2;
+  rg.task = s.range(0) == 0 ? ictl::RotationTask::full : ictl::RotationTask::tilt;
   const PandaPoseStiffness law(panda(), g, {Sat(2.7, 3), Sat(2.7, 3), Sat(2.7, 3)},
                                {SatD(1), SatD(1), SatD(1)}, rg, Sat(2.7, 3), SatD(1));
   std::array<PandaPoseStiffness::MeasurementType, kStates> m;
@@ -221,7 +223,7 @@ void BM_Panda_PoseStiffness_Evaluate(benchmark::State& s) {
   }
   timed(s, [&](int k) { benchmark::DoNotOptimize(law.evaluate(m[k], r[k], {})); });
 }
-BENCHMARK(BM_Panda_PoseStiffness_Evaluate);
+BENCHMARK(BM_Panda_PoseStiffness_Evaluate)->Arg(0)->Arg(1);
 
 // The adaptive law's whole evaluation on the Panda (the tool offset and the 70 inertial parameters
 // adapted, qdd filtered, the posture term on): on the position (m = 3) and on the pose (m = 6),
