@@ -229,6 +229,12 @@ int main(int argc, char** argv) try {
             pose_sim.margin > 0 && pose_sim.angle_end < 0.2 * M_PI / 180 &&
             !pose_sim.rate.chatters(),
         "near the force of (26) (5 %), the orientation held to 0.2 degrees, within the limits");
+  const auto pose_mj = ictl::mujoco::run_arm(plant, arm, pose_stiffness, table, press_pose, run,
+                                             csv(out, "puma560_stiffness_pose_mujoco", table, arm));
+  std::printf("pose stiffness law, 1 kHz, MuJoCo: %s\n", pose_mj.report().c_str());
+  check(!pose_mj.end.diverged && std::abs(pose_mj.fe_tail - pose_sim.fe_tail) < 0.05 &&
+            std::abs(pose_mj.angle_end - pose_sim.angle_end) < 0.01 * M_PI / 180,
+        "MuJoCo alike (the force to 0.05 N, the orientation to 0.01 degrees)");
 
   // The adaptive law on the pose (m = n = 6, the square case): the circle with the tool's
   // orientation held and its length unknown. It starts where [J_v; J_w] is well conditioned
@@ -266,6 +272,13 @@ int main(int argc, char** argv) try {
             track_pose.angle_end < 0.1 * M_PI / 180 && !track_pose.growth.growing() &&
             !track_pose.rate.chatters() && track_pose.margin > 0,
         "tracks to 1 mm with the orientation held to 0.1 degrees, within the limits");
+  const auto track_pose_mj =
+      ictl::mujoco::run_arm(plant, armk, pose_impedance, free, circle_pose, run,
+                            csv(out, "puma560_impedance_pose_mujoco", free, armk));
+  std::printf("adaptive pose law, 1 kHz, MuJoCo: %s\n", track_pose_mj.report().c_str());
+  check(!track_pose_mj.end.diverged && track_pose_mj.error_tail < 1e-3 &&
+            std::abs(track_pose_mj.angle_end - track_pose.angle_end) < 0.01 * M_PI / 180,
+        "MuJoCo alike (to 1 mm, the orientation to 0.01 degrees)");
 
   for (auto& f : files) {
     f->close();
