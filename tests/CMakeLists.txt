@@ -13,6 +13,9 @@ endif()
 function(ictl_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ictl::ictl ictl_warnings GTest::gtest_main)
+  if(ICTL_SANITIZE)
+    target_compile_definitions(${name} PRIVATE ICTL_UNDER_SANITIZER)  # support/run_length.hpp
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -15,6 +15,7 @@
 #include "ictl/models/chain/chain.hpp"
 #include "ictl/urdf/load.hpp"
 #include "support/rejection.hpp"
+#include "support/run_length.hpp"
 
 namespace {
 
@@ -376,16 +377,20 @@ Puma::JointVector puma_start() {
 template <class Arm>
 void expect_the_pose_law_keeps_v(const char* name, const Arm& arm,
                                  const typename Arm::JointVector& q0) {
-  const PoseTrace tr = pose_run<Arm, PoseLaw<Arm>>(arm, q0, 2.0);
+  const PoseTrace tr = pose_run<Arm, PoseLaw<Arm>>(arm, q0, ictl_support::run_length(2.0));
   std::printf(
-      "%s, pose law from 0.29 m and 120 degrees: V(0) = %.5g, largest step increase %.3g; at 2 s "
-      "|x_d - x| = %.3g mm, |e| = %.3g rad (largest %.3g)\n",
-      name, tr.V0, tr.max_increase, 1e3 * tr.position_end, tr.angle_end, tr.angle_max);
+      "%s, pose law from 0.29 m and 120 degrees: V(0) = %.5g, largest step increase %.3g; at %.3g "
+      "s |x_d - x| = %.3g mm, |e| = %.3g rad (largest %.3g)\n",
+      name, tr.V0, tr.max_increase, ictl_support::run_length(2.0), 1e3 * tr.position_end,
+      tr.angle_end, tr.angle_max);
   EXPECT_LE(tr.max_increase, kIncreaseTolerance * tr.V0);
   // The estimates start 10 % off and converge slowly (the proof is asymptotic): at 2 s the errors
-  // are 4-10 % (position) and 9-13 % (orientation) of the initial ones. Asked: below a quarter.
-  EXPECT_LT(tr.position_end, 0.25 * tr.position_start);
-  EXPECT_LT(tr.angle_end, 0.25 * tr.angle_start);
+  // are 4-10 % (position) and 9-13 % (orientation) of the initial ones. Asked: below a quarter
+  // (the whole run only: the sanitizer build checks V over its first half second).
+  if (!ictl_support::kShortRuns) {
+    EXPECT_LT(tr.position_end, 0.25 * tr.position_start);
+    EXPECT_LT(tr.angle_end, 0.25 * tr.angle_start);
+  }
   EXPECT_LT(tr.angle_max, M_PI);  // the short way: never past the half turn
   const PoseTrace bad = pose_run<Arm, ReversedRotationalDamping<Arm>>(arm, q0, 0.05);
   std::printf("%s, rotational damping reversed: largest step increase of V %.3g\n", name,

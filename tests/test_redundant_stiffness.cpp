@@ -18,6 +18,7 @@
 #include "ictl/models/chain/panda.hpp"
 #include "ictl/urdf/load.hpp"
 #include "support/rejection.hpp"
+#include "support/run_length.hpp"
 
 namespace {
 
@@ -591,7 +592,7 @@ PoseRun pose_run(const Arm& arm, const typename Arm::JointVector& q0, const Vec3
   using Loop = ictl::ClosedLoop<Arm, L, ictl::FreeSpace<double, 3>, Target>;
   const Loop loop(arm, law, {}, Target(ictl::SetPoint<double, 3>(target), q_d));
   ictl::SimulationSettings set;
-  set.duration = 10.0;
+  set.duration = ictl_support::run_length(10.0);
   set.step = 2e-4;
   PoseRun res;
   double prev = NAN;
@@ -619,13 +620,16 @@ void expect_the_pose_law_keeps_v(const char* name, const Arm& arm,
                                  ictl::RotationTask task = ictl::RotationTask::full) {
   const PoseRun run = pose_run<PoseLawOn<Arm>>(arm, q0, offset, T, MP, MR, task);
   std::printf(
-      "%s, pose law from %.2g m and 120 degrees: V0 = %.4g J, largest rise of V %.3g J; at 10 s "
+      "%s, pose law from %.2g m and 120 degrees: V0 = %.4g J, largest rise of V %.3g J; at %.3g s "
       "|e| = %.3g rad, |x - x_d| = %.3g m\n",
-      name, offset.norm(), run.V0, run.rise, run.angle_end, run.error_end);
+      name, offset.norm(), run.V0, run.rise, ictl_support::run_length(10.0), run.angle_end,
+      run.error_end);
   constexpr double tolerance = 1e-7;  // of V0: RK4's error at 0.2 ms (measured below 1e-11)
   EXPECT_LT(run.rise, tolerance * run.V0);
-  EXPECT_LT(run.angle_end, 1e-3);
-  EXPECT_LT(run.error_end, 1e-3);
+  if (!ictl_support::kShortRuns) {  // the pose reached: the whole run only
+    EXPECT_LT(run.angle_end, 1e-3);
+    EXPECT_LT(run.error_end, 1e-3);
+  }
   const PoseRun flipped = pose_run<FlippedDamping<Arm>>(arm, q0, offset, T, MP, MR, task);
   std::printf("%s, with the rotational damping's sign flipped: largest rise of V %.3g J\n", name,
               flipped.rise);
