@@ -14,6 +14,7 @@
 #include "ictl/ictl.hpp"
 #include "ictl/models/chain/chain.hpp"
 #include "ictl/urdf/load.hpp"
+#include "support/puma.hpp"
 #include "support/rejection.hpp"
 #include "support/run_length.hpp"
 
@@ -244,16 +245,8 @@ using Puma = ictl::ChainModel<double, 6, 3, 1>;  // the tool length along tool0'
 
 // Without its joints' viscous friction: the proof's plant has none (the law does not model it).
 const Puma& puma() {
-  static const Puma p(
-      [] {
-        auto d = ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/puma560.urdf",
-                                        "base_link", "tool0");
-        for (auto& j : d.joints) {
-          j.viscous = 0;
-        }
-        return d;
-      }(),
-      Eigen::Matrix3d::Identity(), {ictl::UncertainTranslation{"tool", Vec3::UnitZ()}});
+  static const Puma p(ictl_support::puma_without_viscous_friction(), Eigen::Matrix3d::Identity(),
+                      {ictl::UncertainTranslation{"tool", Vec3::UnitZ()}});
   return p;
 }
 

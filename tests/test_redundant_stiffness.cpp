@@ -17,6 +17,7 @@
 #include "ictl/models/chain/chain.hpp"
 #include "ictl/models/chain/panda.hpp"
 #include "ictl/urdf/load.hpp"
+#include "support/puma.hpp"
 #include "support/rejection.hpp"
 #include "support/run_length.hpp"
 
@@ -33,6 +34,15 @@ const Panda& panda() {
   static const Panda p(ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/panda.urdf",
                                               "panda_link0", "panda_link8"));
   return p;
+}
+
+// The gains most tests here start from: K_P = 1000 N/m, K_D = 60 N s/m, the Panda's limits.
+Law::Gains panda_gains() {
+  Law::Gains g;
+  g.K_P = Vec3(1000, 1000, 1000);
+  g.K_D = Vec3(60, 60, 60);
+  g.T = ictl::chains::panda_torque_limits();
+  return g;
 }
 
 std::array<Sat, 3> sp(const Vec3& M) {
@@ -133,10 +143,7 @@ struct FlippedNull : Law {
 // the proportional potential; no contact) must not increase with the null-space damping on.
 template <class L = Law>
 double largest_increase_of_V(double null_damping, double* final_speed = nullptr) {
-  Law::Gains g;
-  g.K_P = Vec3(1000, 1000, 1000);
-  g.K_D = Vec3(60, 60, 60);
-  g.T = ictl::chains::panda_torque_limits();
+  Law::Gains g = panda_gains();
   g.null_damping = null_damping;
   g.null_bound = null_damping > 0 ? 2.0 : 0.0;
   const L law(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)));
@@ -188,10 +195,7 @@ TEST(RedundantStiffness, TheNullSpaceDampingOnlyRemovesEnergy) {
 }
 
 TEST(RedundantStiffness, TheNullSpaceTermIsValidated) {
-  Law::Gains g;
-  g.K_P = Vec3(1000, 1000, 1000);
-  g.K_D = Vec3(60, 60, 60);
-  g.T = ictl::chains::panda_torque_limits();
+  Law::Gains g = panda_gains();
   auto build = [&](auto edit) {
     Law::Gains h = g;
     edit(h);
@@ -308,10 +312,7 @@ TEST(RedundantStiffness, TheRateLimitKeepsTheRateAndTheBound) {
 // decays without reversing, between its smooth and stable limits it reverses every tick and decays,
 // and beyond the stable limit it grows until the null-space bound holds it, cycling bang-bang.
 TEST(RedundantStiffness, TheSampledLoopCheckPredictsChatterAndInstability) {
-  Law::Gains g;
-  g.K_P = Vec3(1000, 1000, 1000);
-  g.K_D = Vec3(60, 60, 60);
-  g.T = ictl::chains::panda_torque_limits();
+  Law::Gains g = panda_gains();
   g.null_damping = 2;
   g.null_bound = 1;
   g.loop_period = 1e-3;
@@ -483,6 +484,10 @@ TEST(PoseStiffness, TheEnvelopeBudgetsTheRotationOnTheRevoluteJoints) {
   EXPECT_NE(reject(11.99, 0.3).find("leaves joint 5 no headroom"), std::string::npos);
   EXPECT_NE(reject(-1, 0.3).find("rotation_bound"), std::string::npos);
   EXPECT_NE(reject(INFINITY, 0.3).find("rotation_bound"), std::string::npos);
+  EXPECT_NE(reject(NAN, 0.3).find("rotation_bound"), std::string::npos);
+  EXPECT_NE(reject(1e300, 0.3).find("no headroom"), std::string::npos);
+  EXPECT_NE(reject(2, NAN).find("rotation_split"), std::string::npos);
+  EXPECT_NE(reject(2, -0.1).find("rotation_split"), std::string::npos);
   EXPECT_NE(reject(2, 1.0).find("rotation_split"), std::string::npos);
   EXPECT_EQ(reject(2, 0.0), "accepted");
 }
@@ -524,18 +529,9 @@ TEST(PoseStiffness, WithoutTheRotationalGainsItIsThePositionLaw) {
 // mutant of the law) V rises.
 constexpr double kPoseKW = 2.0, kPoseMW = 1.0;
 
-// Without its joints' viscous friction, as in the adaptive law's test: it would hide the mutant's
-// added energy (and only ever removes energy from the law's V).
 using Puma = ictl::ChainModel<double, 6>;
 const Puma& puma() {
-  static const Puma p([] {
-    auto d = ictl::urdf::load_chain(std::string(ICTL_MODEL_DIR) + "/urdf/puma560.urdf", "base_link",
-                                    "tool0");
-    for (auto& j : d.joints) {
-      j.viscous = 0;
-    }
-    return d;
-  }());
+  static const Puma p(ictl_support::puma_without_viscous_friction());
   return p;
 }
 template <class Arm>
@@ -702,10 +698,7 @@ TEST(PoseStiffness, AtRestTheRotationalMomentBalancesTheContactMoment) {
 // The tilt task ignores the roll of q_d about the tool axis; its e is the shortest rotation of
 // the axis, perpendicular to it; with the axis aligned it only damps the tilting velocity.
 TEST(PoseStiffness, TheTiltTaskIgnoresTheRollAboutTheToolAxis) {
-  Law::Gains g;
-  g.K_P = Vec3(1000, 1000, 1000);
-  g.K_D = Vec3(60, 60, 60);
-  g.T = ictl::chains::panda_torque_limits();
+  Law::Gains g = panda_gains();
   PoseLaw::RotationGains r;
   r.K_R = 30;
   r.K_W = 3;
@@ -752,12 +745,15 @@ TEST(PoseStiffness, TheTiltTaskIgnoresTheRollAboutTheToolAxis) {
             Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));  // a pure roll
   EXPECT_LT(law.evaluate(m, ref, {}).e_R.norm(), 1e-12);                // no tilt: no error
   EXPECT_NEAR(law6.evaluate(m, ref, {}).e_R.norm(), 0.5, 1e-12);
-  r.axis = Vec3::Zero();
-  EXPECT_NE(ictl_support::rejection([&] {
-              PoseLaw bad(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(1.8, 2.0),
-                          SatD(1.0));
-            }).find("axis"),
-            std::string::npos);
+  for (const Vec3& bad : {Vec3::Zero().eval(), Vec3(NAN, 0, 1), Vec3(INFINITY, 0, 0)}) {
+    r.axis = bad;
+    EXPECT_NE(ictl_support::rejection([&] {
+                PoseLaw law_bad(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(1.8, 2.0),
+                                SatD(1.0));
+              }).find("axis"),
+              std::string::npos)
+        << bad.transpose();
+  }
 }
 
 TEST(PoseStiffness, VNeverIncreasesOnTheSixJointPuma) {
@@ -768,10 +764,7 @@ TEST(PoseStiffness, VNeverIncreasesOnTheSixJointPuma) {
 }
 
 TEST(PoseStiffness, TheRotationalPartIsValidated) {
-  Law::Gains g;
-  g.K_P = Vec3(1000, 1000, 1000);
-  g.K_D = Vec3(60, 60, 60);
-  g.T = ictl::chains::panda_torque_limits();
+  Law::Gains g = panda_gains();
   auto make = [&](const PoseLaw::RotationGains& r, double MR) {
     return ictl_support::rejection([&] {
       PoseLaw law(panda(), g, sp(Vec3(8, 8, 8)), sd(Vec3(3, 3, 3)), r, Sat(0.9 * MR, MR),
@@ -786,6 +779,10 @@ TEST(PoseStiffness, TheRotationalPartIsValidated) {
   r.K_R = 10;
   r.K_W = NAN;
   EXPECT_NE(make(r, 2.0).find("K_W"), std::string::npos);
+  r.K_W = INFINITY;
+  EXPECT_NE(make(r, 2.0).find("K_W"), std::string::npos);
+  r.K_W = 1e308;  // finite, but K_W |w| overflows at the largest valid reading
+  EXPECT_NE(make(r, 2.0).find("overflow"), std::string::npos);
   r.K_W = 1;
   EXPECT_NE(make(r, 12.0).find("must exceed the rotational bound"), std::string::npos);  // T_7 = 12
   EXPECT_EQ(make(r, 2.0), "accepted");
@@ -794,10 +791,7 @@ TEST(PoseStiffness, TheRotationalPartIsValidated) {
 // The sampled-loop check covers the rotational damping: k_W's rate is T lambda_max(M^-1 k_W J_w^T
 // J_w) at its worst configuration, and a k_W above its largest stable value is rejected by name.
 TEST(PoseStiffness, TheSampledLoopChecksTheRotationalDamping) {
-  Law::Gains g;
-  g.K_P = Vec3(1000, 1000, 1000);
-  g.K_D = Vec3(60, 60, 60);
-  g.T = ictl::chains::panda_torque_limits();
+  Law::Gains g = panda_gains();
   g.loop_period = 1e-3;
   PoseLaw::RotationGains r;
   r.K_R = 30;
@@ -836,10 +830,7 @@ TEST(PoseStiffness, TheSampledLoopChecksTheRotationalDamping) {
 
 // A q_d that is not a unit quaternion (to 10 %) gives the safe command: gravity within the limits.
 TEST(PoseStiffness, ACorruptedOrientationReferenceGivesTheSafeCommand) {
-  Law::Gains g;
-  g.K_P = Vec3(1000, 1000, 1000);
-  g.K_D = Vec3(60, 60, 60);
-  g.T = ictl::chains::panda_torque_limits();
+  Law::Gains g = panda_gains();
   PoseLaw::RotationGains r;
   r.K_R = 10;
   r.K_W = 1;
