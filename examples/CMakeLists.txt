@@ -53,3 +53,17 @@ if(TARGET ictl_urdf AND NOT ICTL_SANITIZE)
     target_compile_definitions(ictl_reproduce_panda PRIVATE ICTL_HAVE_MUJOCO)
   endif()
 endif()
+
+# The comparison of controllers (docs/comparison.md): the baselines and both laws on the Panda's
+# scenes behind the robot interface, on the library's plant and on MuJoCo; run by reproduce.sh.
+if(TARGET ictl_urdf AND NOT ICTL_SANITIZE)
+  find_package(Threads REQUIRED)
+  add_executable(ictl_arena arena.cpp)
+  target_link_libraries(ictl_arena PRIVATE ictl::urdf ictl_warnings Threads::Threads)
+  target_compile_definitions(ictl_arena PRIVATE ICTL_URDF_DIR="${PROJECT_SOURCE_DIR}/models/urdf"
+                             ICTL_MJCF_DIR="${PROJECT_SOURCE_DIR}/models/mjcf")
+  if(TARGET ictl_mujoco)
+    target_link_libraries(ictl_arena PRIVATE ictl::mujoco)
+    target_compile_definitions(ictl_arena PRIVATE ICTL_HAVE_MUJOCO)
+  endif()
+endif()

@@ -4,7 +4,7 @@
 pybind11_add_module(_ictl MODULE NO_EXTRAS
   src/module.cpp src/models.cpp src/controllers.cpp src/arm.cpp src/arm_pose.cpp
   src/scenarios_impedance.cpp
-  src/scenarios_stiffness.cpp src/panda.cpp)
+  src/scenarios_stiffness.cpp src/panda.cpp src/arena.cpp)
 target_link_libraries(_ictl PRIVATE ictl ictl_warnings)
 target_compile_definitions(_ictl PRIVATE ICTL_VERSION_INFO="${PROJECT_VERSION}")
 if(TARGET ictl_urdf)

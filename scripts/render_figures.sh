@@ -115,4 +115,20 @@ for v in "" _1khz _mujoco; do
   fi
 done
 
+# The comparison of controllers (ictl_arena, docs/comparison.md).
+if [[ -f "$results/arena_chart.csv" ]]; then
+  fig arena_chart.png arena_chart.gp arena_chart.csv \
+      "Panda, 1 kHz behind the Franka interface: the library's laws and the baselines"
+fi
+if [[ -f "$results/arena_trace_step.csv" ]]; then
+  fig arena_step.png arena_trace.gp arena_trace_step.csv \
+      "Panda: a step of x_d by 0.4 m and of the orientation by 90 deg at 0.5 s" step
+fi
+for v in 025 050; do
+  if [[ -f "$results/arena_trace_impact_$v.csv" ]]; then
+    fig arena_impact_$v.png arena_trace.gp arena_trace_impact_$v.csv \
+        "Panda: the tool hits a 10^4 N/m table at 0.${v#0} m/s" impact
+  fi
+done
+
 echo "figures in $figures"

@@ -4,7 +4,7 @@
 # Extra arguments go to ictl_reproduce (e.g. --clip, --step 1e-5, a scenario name). With MuJoCo
 # installed (it is, from Debian, unless the install fails), the runs on MuJoCo are added; with
 # urdfdom, the Franka Panda scenarios (ictl_reproduce_panda) and the PUMA 560 from its URDF
-# (ictl_urdf_arm). With --sweeps (they take longer),
+# (ictl_urdf_arm), and the comparison of controllers (ictl_arena). With --sweeps (they take longer),
 # also the two example sweeps of the Python module (python/examples/sweep_*.py): tables
 # results/sweep_*.csv and maps results/figures/sweep_*.png.
 set -euo pipefail
@@ -40,6 +40,12 @@ if cmake --build "$build" -j2 --target ictl_urdf_arm >/dev/null 2>&1; then
   echo
   "$build/examples/ictl_urdf_arm" "$root/models/urdf" "$root/results"
 fi
+# The comparison of controllers: both laws and the baselines on the Panda's scenes behind the
+# Franka interface (arena.csv, arena_trace_*.csv; needs urdfdom, MuJoCo when it is there).
+if cmake --build "$build" -j2 --target ictl_arena >/dev/null 2>&1; then
+  echo
+  "$build/examples/ictl_arena" --out "$root/results"
+fi
 echo
 "$root/scripts/render_figures.sh" "$root/results"
 if [[ $sweeps -eq 1 ]]; then
@@ -48,7 +54,7 @@ if [[ $sweeps -eq 1 ]]; then
   cmake -S "$root" -B "$build" -DICTL_BUILD_PYTHON=ON >/dev/null
   cmake --build "$build" -j2 --target ictl_python
   echo
-  for s in sweep_loop_rate sweep_panda_stiffness; do
+  for s in sweep_loop_rate sweep_panda_stiffness arena_stress; do
     PYTHONPATH="$build/python" /usr/bin/python3 "$root/python/examples/$s.py" "$root/results"
   done
 fi

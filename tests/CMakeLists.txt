@@ -87,6 +87,10 @@ if(TARGET ictl_urdf)
   ictl_test(test_redundant_impedance)
   target_link_libraries(test_redundant_impedance PRIVATE ictl::urdf)
   target_compile_definitions(test_redundant_impedance PRIVATE ICTL_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+  # The baselines, the robot interface and the comparison's scenes and metrics.
+  ictl_test(test_baselines)
+  target_link_libraries(test_baselines PRIVATE ictl::urdf ictl_allocation_counter)
+  target_compile_definitions(test_baselines PRIVATE ICTL_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
   # The Panda scenarios' claims: whole runs of 6-30 s, left out of the sanitizer build (its code is
   # covered there by the redundant-arm and chain suites).
   if(NOT ICTL_SANITIZE)

@@ -1,4 +1,5 @@
-// The claims of the Panda scenarios (include/ictl/scenarios/panda.hpp, docs/reproduction.md), in
+// The claims of the Panda scenarios (include/ictl/scenarios/panda.hpp, docs/reproduction.md) and
+// of the comparison of controllers (scenarios/arena.hpp, docs/comparison.md), in
 // the 1 kHz loop with the torque-rate limit, the form a Panda user runs: the stiffness law settles
 // on the table with the contact force of (26), keeps contact while sliding, never reaches a torque
 // limit and never moves faster than 1000 N m/s; the adaptive law tracks in free space with the tool
@@ -10,11 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "ictl/scenarios/arena.hpp"
 #include "ictl/scenarios/panda.hpp"
 #include "ictl/scenarios/panda_runner.hpp"
 #include "ictl/sim/run_report.hpp"
 #include "ictl/urdf/load.hpp"
 #ifdef ICTL_HAVE_MUJOCO
+#include "ictl/mujoco/arena.hpp"
 #include "ictl/mujoco/panda.hpp"
 #endif
 
@@ -322,5 +325,83 @@ TEST(RunReports, ChatterAndErrorGrowthOnKnownTraces) {
   EXPECT_FALSE(growth_of(0.01, 1e-4).growing());
   EXPECT_FALSE(growth_of(1e-4, 5e-3).growing());  // 5 mm from 0.1 mm: below 10 mm
 }
+
+// --- The comparison's claims (docs/comparison.md), on shortened scenes of the library's plant.
+// Thresholds: about half-way between the measured values of the controllers they separate.
+
+sc::ArenaFigures arena_run(const std::string& scene, double duration, sc::ArenaController c,
+                           sc::ArenaTuning t) {
+  for (sc::ArenaScene s : sc::arena_scenes()) {
+    if (s.name == scene) {
+      s.duration = duration;
+      return sc::run_arena(sc::ArenaSetup::make(s, models()), c, t).figures;
+    }
+  }
+  ADD_FAILURE() << "no scene " << scene;
+  return {};
+}
+
+// The 0.4 m and 90 degree step: the stiffness law's command stays within T (0.30 of T, measured)
+// and nothing would stop the robot; robosuite's OSC demands 3.4 T and jumps at 71 000 N m/s,
+// libfranka's joint impedance 400 T behind its rate limit (an oscillation grows), the clip layer
+// 1.25 T (clipped, no stop); Franka's own example stays within (0.29 T: soft, rate-clamped).
+TEST(Arena, TheStepKeepsTheStiffnessLawWithinTheLimitsAndNotTheLinearLaws) {
+  using C = sc::ArenaController;
+  const auto m = sc::ArenaTuning::matched, d = sc::ArenaTuning::defaults;
+  for (const C law : {C::ss_spsd, C::ss_spd}) {
+    const auto f = arena_run("step", 1.5, law, m);
+    EXPECT_LT(f.max_u_over_T, 0.65) << sc::arena_name(law);
+    EXPECT_EQ(f.samples_at_limit, 0) << sc::arena_name(law);
+    EXPECT_EQ(f.stop_events, 0) << sc::arena_name(law);
+  }
+  const auto osc = arena_run("step", 1.5, C::osc, d);
+  EXPECT_GT(osc.max_u_over_T, 2.0);
+  EXPECT_GT(osc.stop_events, 10);
+  EXPECT_GT(osc.max_rate, 10000);
+  const auto joint = arena_run("step", 1.5, C::joint_impedance, d);
+  EXPECT_GT(joint.max_u_over_T, 10);
+  EXPECT_GT(joint.stop_events, 100);
+  const auto clip = arena_run("step", 1.5, C::clip_layer, d);
+  EXPECT_GT(clip.samples_at_limit, 0);
+  EXPECT_EQ(clip.stop_events, 0);
+  const auto franka = arena_run("step", 1.5, C::franka_ci, d);
+  EXPECT_LT(franka.max_u_over_T, 0.65);
+  EXPECT_EQ(franka.stop_events, 0);
+}
+
+// An unknown 2 kg payload on the circle: the stiffness law's bounded task force (M_P = 9.3 N per
+// axis) cannot carry 19.6 N and the arm sinks (0.70 m rms in 3 s, measured); the adaptive law
+// learns it (1.5 mm); Franka's example at the matched stiffness sags 4.1 cm.
+TEST(Arena, AnUnknownPayloadIsWhereTheBoundCosts) {
+  using C = sc::ArenaController;
+  const auto m = sc::ArenaTuning::matched;
+  EXPECT_GT(arena_run("payload", 3.0, C::ss_spsd, m).pose_rms, 0.3);
+  EXPECT_LT(arena_run("payload", 3.0, C::ai, m).pose_rms, 0.005);
+  const double franka = arena_run("payload", 3.0, C::franka_ci, m).pose_rms;
+  EXPECT_GT(franka, 0.02);
+  EXPECT_LT(franka, 0.08);
+}
+
+#ifdef ICTL_HAVE_MUJOCO
+// The comparison's MuJoCo plant (mujoco/arena.hpp: the rotor inertia and the payload written into
+// the model) runs the same physics as the library's: the press on the high table agrees to 0.01 N
+// and 10 um (measured: to the printed digits).
+TEST(Arena, MujocoAgreesWithTheLibrarysPlant) {
+  sc::ArenaScene s = sc::arena_scenes()[1];
+  ASSERT_EQ(s.name, "press_high");
+  s.duration = 2.0;
+  s.payload = 0.5;  // the payload's path too
+  const auto setup = sc::ArenaSetup::make(s, models());
+  for (const auto c : {sc::ArenaController::ss_spsd, sc::ArenaController::franka_ci}) {
+    const auto t = sc::arena_tunings(c).front();
+    const auto ours = sc::run_arena(setup, c, t).figures;
+    ictl::mujoco::ArenaPlant plant(std::string(ICTL_MODEL_DIR) + "/mjcf/panda_tool.xml", setup);
+    const auto theirs = sc::run_arena(setup, c, t, plant).figures;
+    EXPECT_GT(ours.force_final, 1.0) << sc::arena_name(c);
+    EXPECT_NEAR(ours.force_final, theirs.force_final, 0.01) << sc::arena_name(c);
+    EXPECT_NEAR(ours.position_final, theirs.position_final, 1e-5) << sc::arena_name(c);
+  }
+}
+#endif
 
 }  // namespace

@@ -18,12 +18,17 @@
 #include "ictl/models/two_link_arm.hpp"
 
 #include "ictl/saturation/functions.hpp"
+#include "ictl/baselines/clip_layer.hpp"
+#include "ictl/baselines/franka_cartesian_impedance.hpp"
+#include "ictl/baselines/joint_impedance.hpp"
+#include "ictl/baselines/operational_space.hpp"
 
 #include "ictl/controllers/adaptive_impedance.hpp"
 #include "ictl/controllers/fixed_period.hpp"
 #include "ictl/controllers/pose_stiffness.hpp"
 #include "ictl/controllers/potentials.hpp"
 #include "ictl/controllers/rate_limit.hpp"
+#include "ictl/controllers/robot_interface.hpp"
 #include "ictl/controllers/sampled_loop.hpp"
 #include "ictl/controllers/saturating_stiffness.hpp"
 #include "ictl/controllers/stiffness_design.hpp"

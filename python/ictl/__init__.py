@@ -36,6 +36,7 @@ from ._ictl import (  # noqa: F401
     two_link_arm,
 )
 from ._paths import MODEL_DIR
+from .comparison import arena, arena_run, arena_stress_specs, stress_class  # noqa: F401
 from .arm import ArmScenario, circle, free, hold, line, move, plane, simulate, waypoints  # noqa: F401
 from .scenarios import SCENARIOS, Run, run, scenario, scenario_names  # noqa: F401
 

@@ -142,7 +142,12 @@ def _figures(summary):
 
 def run_row(spec):
     """Runs one spec and returns its row: the spec's values, then the run's figures. A run whose
-    parameters the library rejects is a row too, with `error` set (and no figures)."""
+    parameters the library rejects is a row too, with `error` set (and no figures). A spec whose
+    scenario is "arena" is one run of the comparison of controllers (ictl.arena)."""
+    if spec.get("scenario") == "arena":
+        from .comparison import arena_row
+
+        return arena_row(spec)
     row = dict(spec)
     row["scenario"] = _named(spec["scenario"])
     try:

@@ -163,5 +163,6 @@ void bind_stiffness_scenarios(py::module_& m);
 void bind_panda(py::module_& m);
 void bind_mujoco(py::module_& m);
 void bind_arm(py::module_& m);
+void bind_arena(py::module_& m);
 
 }  // namespace ictl::python

@@ -45,6 +45,7 @@ on q, qd, x, f_e; encoder resolution of q; force-sensor bias; a delay in periods
   ictl::python::bind_impedance_scenarios(m);
   ictl::python::bind_stiffness_scenarios(m);
   ictl::python::bind_panda(m);
+  ictl::python::bind_arena(m);
 #ifdef ICTL_HAVE_MUJOCO
   ictl::python::bind_mujoco(m);
   m.attr("have_mujoco") = true;

@@ -290,7 +290,8 @@ class AdaptiveImpedanceController {
 
   /// Everything one evaluation produces; `state_dot` is d/dt of the controller state.
   struct Output : detail::RotationalOutput<Scalar, K> {
-    JointVector u = JointVector::Zero();  ///< commanded joint torque tau of (16)
+    JointVector u = JointVector::Zero();      ///< commanded joint torque tau of (16)
+    JointVector u_law = JointVector::Zero();  ///< tau before the clip to Options::torque_limit
     State state_dot;
     TaskVector xi = TaskVector::Zero();          ///< impedance error xi~ (10)
     TaskVector zeta = TaskVector::Zero();        ///< zeta^, estimate of d/dt xi~
@@ -508,6 +509,7 @@ class AdaptiveImpedanceController {
     if (!detail::all_of(detail::all_finite(out.u), detail::all_finite(d))) {
       return hold(ControlStatus::non_finite, ws, thd);
     }
+    out.u_law = out.u;
     out.u = out.u.cwiseMax(-options_.torque_limit).cwiseMin(options_.torque_limit);
     return out;
   }

@@ -35,6 +35,8 @@ class RateLimited {
   static constexpr int M = Controller::M;
   static constexpr int NC = Controller::kStateSize;
   static constexpr int kStateSize = NC + N;
+  /// The law's convention for gravity, kept (ictl::RobotTorqueInterface).
+  static constexpr bool kGravityByRobot = detail::gravity_by_robot<Controller>::value;
   using JointVector = Vector<Scalar, N>;
   using MeasurementType = typename Controller::MeasurementType;
   using Reference = typename Controller::Reference;
@@ -89,17 +91,17 @@ class RateLimited {
     InnerState si = s.template head<NC>();
     Output out;
     static_cast<typename Controller::Output&>(out) = step(inner_, m, ref, si, dt);
-    out.u_law = out.u;
+    out.u_law = detail::law_command(static_cast<const typename Controller::Output&>(out));
     const JointVector last = s.template tail<N>();
     const bool period_ok = valid_period(dt);
-    if (!detail::all_of(period_ok, detail::all_finite(out.u_law), detail::all_finite(last))) {
+    if (!detail::all_of(period_ok, detail::all_finite(out.u), detail::all_finite(last))) {
       out.u = hold(last);
       out.status = period_ok ? ControlStatus::non_finite : detail::with_period_fault(out.status);
       out.state_dot.setZero();
       return out;  // the state as it was, law's and limiter's
     }
     const JointVector r_dt = rate_ * dt;
-    out.u = last + (out.u_law - last).cwiseMax(-r_dt).cwiseMin(r_dt);
+    out.u = detail::step_towards(JointVector(out.u), last, r_dt);
     out.state_dot.template head<NC>() = static_cast<typename Controller::Output&>(out).state_dot;
     out.state_dot.template tail<N>() = (out.u - last) / dt;
     s.template head<NC>() = si;

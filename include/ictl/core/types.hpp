@@ -104,6 +104,48 @@ struct has_tick<T, std::void_t<decltype(std::declval<const T&>().tick(
                        std::declval<typename T::State&>(), std::declval<typename T::Scalar>()))>>
     : std::true_type {};
 
+/// `target` moved at most step_i from `last` in each component, and exactly `target` where it is
+/// within reach (no rounding of last + (target - last), so a clamp that did not act is seen not
+/// to have acted). The rate limits of the library and of the baselines, and libfranka's limitRate.
+template <class V>
+V step_towards(const V& target, const V& last, const V& step) noexcept {
+  V out = target;
+  for (Eigen::Index i = 0; i < target.size(); ++i) {
+    const auto d = target(i) - last(i);
+    if (d > step(i)) {
+      out(i) = last(i) + step(i);
+    } else if (d < -step(i)) {
+      out(i) = last(i) - step(i);
+    }
+  }
+  return out;
+}
+
+/// A controller whose command excludes gravity, the robot adding it (kGravityByRobot = true: the
+/// baselines of Franka's examples, ictl::GravityByRobot); the library's laws include g(q).
+template <class C, class = void>
+struct gravity_by_robot : std::false_type {};
+template <class C>
+struct gravity_by_robot<C, std::void_t<decltype(C::kGravityByRobot)>>
+    : std::bool_constant<C::kGravityByRobot> {};
+
+/// True when a controller's output carries `u_law`, its command before its own clip or clamp
+/// (ictl::RateLimited, the adaptive law, the baselines).
+template <class T, class = void>
+struct has_u_law : std::false_type {};
+template <class T>
+struct has_u_law<T, std::void_t<decltype(std::declval<const T&>().u_law)>> : std::true_type {};
+
+/// A controller's command before its own clip or clamp: u_law where the output has it, else u.
+template <class Output>
+const auto& law_command(const Output& out) noexcept {
+  if constexpr (has_u_law<Output>::value) {
+    return out.u_law;
+  } else {
+    return out.u;
+  }
+}
+
 // Both checks run on every evaluation of a law: written without branches (and without Eigen's
 // allFinite, which costs ~30 ns on a 19-vector), so the good path pays a few cycles.
 

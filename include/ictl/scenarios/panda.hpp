@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "ictl/controllers/adaptive_impedance.hpp"
@@ -84,6 +85,8 @@ struct PandaStiffnessScenario {
   /// with the null-space damping bounded by null_bound.
   Vec3 weights = Vec3(1, 1, 1);
   double split = 0.3, epsilon = 0.01;
+  /// SP-SD (20) or SPD (23); for SPD the whole budget goes to M_P (no M_D).
+  StiffnessForm form = StiffnessForm::sp_sd;
   Vec3 K_P = Vec3::Constant(1000), K_D = Vec3::Constant(60);
   double null_damping = 2.0, null_bound = 1.0;
   /// The law's M_P, M_D as this fraction of the envelope's (1: the envelope; below 1 a larger
@@ -161,27 +164,54 @@ struct PandaStiffnessSetup {
   std::optional<PoseLaw> pose_law;
   std::optional<PosePath> pose_path;
 
+  /// The position law's gains for scenario s (T the Panda's limits).
+  static typename Law::Gains gains(const PandaStiffnessScenario& s) {
+    typename Law::Gains g;
+    g.K_P = s.K_P;
+    g.K_D = s.K_D;
+    g.T = chains::panda_torque_limits();
+    g.null_damping = s.null_damping;
+    g.null_bound = s.null_bound;
+    g.form = s.form;
+    return g;
+  }
+  /// The saturations of bounds M_P (L_P = 0.9 M_P, as [SS] (34)) and M_D, scaled by bound_scale;
+  /// SPD has no s_D of its own (M_D = 0): its s_D is a placeholder the law does not read.
+  static std::pair<std::array<Sat, 3>, std::array<SatD, 3>> saturations(
+      const PandaStiffnessScenario& s, const Eigen::Vector3d& M_P, const Eigen::Vector3d& M_D) {
+    const Eigen::Vector3d P = s.bound_scale * M_P;
+    const Eigen::Vector3d D =
+        s.form == StiffnessForm::spd ? P : Eigen::Vector3d(s.bound_scale * M_D);
+    return {{Sat(0.9 * P(0), P(0)), Sat(0.9 * P(1), P(1)), Sat(0.9 * P(2), P(2))},
+            {SatD(D(0)), SatD(D(1)), SatD(D(2))}};
+  }
+  /// The pose law of scenario s on `plant` (its model), its position part designed against
+  /// T' = T - (M_R + M_W) (every Panda joint revolute), with its envelope; the comparison
+  /// (scenarios/arena.hpp) builds its laws with it too.
+  static std::pair<PoseLaw, PoseStiffnessEnvelope<double, 7, 3>> pose_law_of(
+      const PandaStiffnessScenario& s, const PandaChain& plant) {
+    const auto env1 = pose_stiffness_envelope<double, 7, 3>(
+        chains::panda_torque_limits(), plant.gravity_bound(), plant.jacobian_bound(),
+        plant.prismatic_joints(), s.form, s.weights, Eigen::Vector3d::Constant(s.split),
+        s.M_R + s.M_W, s.M_W / (s.M_R + s.M_W), s.epsilon, s.null_bound);
+    const auto [sp, sd] = saturations(s, env1.position.M_P, env1.position.M_D);
+    typename PoseLaw::RotationGains r;
+    r.K_R = s.K_R;
+    r.K_W = s.K_W;
+    return {PoseLaw(plant, gains(s), sp, sd, r, Sat(0.9 * env1.M_R, env1.M_R), SatD(env1.M_W)),
+            env1};
+  }
+
   static PandaStiffnessSetup make(const PandaStiffnessScenario& s, const PandaModels& m) {
     if (!(s.bound_scale > 0)) {
       ictl::detail::fail("ictl::scenarios::PandaStiffnessSetup: bound_scale = ", s.bound_scale,
                          " must be > 0");
     }
     const PandaChain plant = panda_plant(m);
-    const Vector<double, 7> T = chains::panda_torque_limits();
     const auto env = stiffness_envelope<double, 7, 3>(
-        T, plant.gravity_bound(), plant.jacobian_bound(), StiffnessForm::sp_sd, s.weights,
-        Eigen::Vector3d::Constant(s.split), s.epsilon, s.null_bound);
-    typename Law::Gains g;
-    g.K_P = s.K_P;
-    g.K_D = s.K_D;
-    g.T = T;
-    g.null_damping = s.null_damping;
-    g.null_bound = s.null_bound;
-    const Eigen::Vector3d P = s.bound_scale * env.M_P;  // L_P = 0.9 M_P, as [SS] (34)
-    const Eigen::Vector3d D = s.bound_scale * env.M_D;
-    const std::array<Sat, 3> sp = {Sat(0.9 * P(0), P(0)), Sat(0.9 * P(1), P(1)),
-                                   Sat(0.9 * P(2), P(2))};
-    const std::array<SatD, 3> sd = {SatD(D(0)), SatD(D(1)), SatD(D(2))};
+        chains::panda_torque_limits(), plant.gravity_bound(), plant.jacobian_bound(), s.form,
+        s.weights, Eigen::Vector3d::Constant(s.split), s.epsilon, s.null_bound);
+    const auto [sp, sd] = saturations(s, env.M_P, env.M_D);
     const Eigen::Vector3d x0 = plant.position(plant.workspace(s.q0));
     const Eigen::Vector3d surface = x0 - Eigen::Vector3d(0, 0, s.drop);
     const Eigen::Vector3d press = surface - Eigen::Vector3d(0, 0, s.depth);
@@ -194,7 +224,7 @@ struct PandaStiffnessSetup {
     PandaStiffnessSetup setup{
         plant,
         env,
-        Law(plant, g, sp, sd),
+        Law(plant, gains(s), sp, sd),
         PlaneSurface<double, 3>(surface, Eigen::Vector3d::UnitZ(), s.k_e, s.friction),
         Path(press, points, times),
         press,
@@ -202,21 +232,9 @@ struct PandaStiffnessSetup {
         std::nullopt,
         std::nullopt};
     if (s.pose) {
-      // The position part's envelope against T' = T - (M_R + M_W) (every Panda joint revolute).
-      const auto env1 = pose_stiffness_envelope<double, 7, 3>(
-          T, plant.gravity_bound(), plant.jacobian_bound(), plant.prismatic_joints(),
-          StiffnessForm::sp_sd, s.weights, Eigen::Vector3d::Constant(s.split), s.M_R + s.M_W,
-          s.M_W / (s.M_R + s.M_W), s.epsilon, s.null_bound);
-      const Eigen::Vector3d P1 = s.bound_scale * env1.position.M_P;
-      const Eigen::Vector3d D1 = s.bound_scale * env1.position.M_D;
-      const std::array<Sat, 3> sp1 = {Sat(0.9 * P1(0), P1(0)), Sat(0.9 * P1(1), P1(1)),
-                                      Sat(0.9 * P1(2), P1(2))};
-      const std::array<SatD, 3> sd1 = {SatD(D1(0)), SatD(D1(1)), SatD(D1(2))};
-      typename PoseLaw::RotationGains r;
-      r.K_R = s.K_R;
-      r.K_W = s.K_W;
+      auto [law, env1] = pose_law_of(s, plant);
       setup.pose_envelope = env1;
-      setup.pose_law.emplace(plant, g, sp1, sd1, r, Sat(0.9 * env1.M_R, env1.M_R), SatD(env1.M_W));
+      setup.pose_law.emplace(std::move(law));
       setup.pose_path.emplace(setup.path,
                               Eigen::Quaterniond(plant.orientation(plant.workspace(s.q0))));
     }
@@ -308,9 +326,16 @@ struct PandaImpedanceSetup {
   std::optional<PoseLaw> pose_law;
   std::optional<PoseCircle> pose_circle;
 
-  static PandaImpedanceSetup make(const PandaImpedanceScenario& s, const PandaModels& m) {
-    const PandaChain plant = panda_plant(m);
-    const PandaChain model = detail::panda_chain(m.arm);
+  /// The position law's gains, options and initial tool estimate for scenario s on `model`.
+  struct LawParts {
+    typename Law::Gains gains;
+    typename Law::Options options;
+    PandaChain::KinParams theta_k0;
+  };
+  static PdPotential<double, 3> potential(const PandaImpedanceScenario& s) {
+    return PdPotential<double, 3>(Eigen::Vector3d::Constant(s.K_P));
+  }
+  static LawParts law_parts(const PandaImpedanceScenario& s, const PandaChain& model) {
     typename Law::Gains g;
     g.M_d.setConstant(s.M_d);
     g.B_d.setConstant(s.B_d);
@@ -348,6 +373,29 @@ struct PandaImpedanceSetup {
     o.theta_k_max.setConstant(model.kinematic_parameters()(0) + 0.5);
     const PandaChain::KinParams theta_k0 =
         model.kinematic_parameters() + PandaChain::KinParams::Constant(s.tool_guess);
+    return LawParts{g, o, theta_k0};
+  }
+
+  /// The pose law of scenario s on `model` (what the law knows) with its gains, options and
+  /// initial tool estimate; the comparison (scenarios/arena.hpp) builds its law with it too.
+  static PoseLaw pose_law_of(const PandaImpedanceScenario& s, const PandaChain& model) {
+    const LawParts p = law_parts(s, model);
+    typename PoseLaw::Gains pg;
+    static_cast<typename Law::Gains&>(pg) = p.gains;
+    pg.rotation.M_d = s.M_dR;
+    pg.rotation.B_d = s.B_dR;
+    pg.rotation.K_d = s.K_dR;
+    pg.rotation.K_D = s.K_DR;
+    pg.rotation.K_P = s.K_PR;
+    return PoseLaw(model, potential(s), pg, model.dynamic_parameters(), p.theta_k0,
+                   AccelerationSource::filtered, p.options);
+  }
+
+  static PandaImpedanceSetup make(const PandaImpedanceScenario& s, const PandaModels& m) {
+    const PandaChain plant = panda_plant(m);
+    const PandaChain model = detail::panda_chain(m.arm);
+    const LawParts p = law_parts(s, model);
+    const PandaChain::DynParams& th = model.dynamic_parameters();
     const Eigen::Vector3d x0 = plant.position(plant.workspace(s.q0));
     ShiftingCircle c;
     c.start = x0;
@@ -358,20 +406,16 @@ struct PandaImpedanceSetup {
     c.ramp = s.ramp;
     const PlaneSurface<double, 3> wall(x0 + Eigen::Vector3d(s.wall_gap, 0, 0),
                                        -Eigen::Vector3d::UnitX(), s.k_e);
-    const PdPotential<double, 3> U(Eigen::Vector3d::Constant(s.K_P));
     PandaImpedanceSetup setup{
-        plant,       model, Law(model, U, g, th, theta_k0, AccelerationSource::filtered, o),
-        wall,        c,     std::nullopt,
+        plant,
+        model,
+        Law(model, potential(s), p.gains, th, p.theta_k0, AccelerationSource::filtered, p.options),
+        wall,
+        c,
+        std::nullopt,
         std::nullopt};
     if (s.pose) {
-      typename PoseLaw::Gains pg;
-      static_cast<typename Law::Gains&>(pg) = g;
-      pg.rotation.M_d = s.M_dR;
-      pg.rotation.B_d = s.B_dR;
-      pg.rotation.K_d = s.K_dR;
-      pg.rotation.K_D = s.K_DR;
-      pg.rotation.K_P = s.K_PR;
-      setup.pose_law.emplace(model, U, pg, th, theta_k0, AccelerationSource::filtered, o);
+      setup.pose_law.emplace(pose_law_of(s, model));
       setup.pose_circle.emplace(c, Eigen::Quaterniond(plant.orientation(plant.workspace(s.q0))));
     }
     return setup;
