@@ -225,6 +225,69 @@ void BM_Panda_PoseStiffness_Evaluate(benchmark::State& s) {
 }
 BENCHMARK(BM_Panda_PoseStiffness_Evaluate)->Arg(0)->Arg(1);
 
+// The baselines of the comparison (include/ictl/baselines/, docs/comparison.md) on the same states
+// and pose targets as the pose law above, one tick each with their published gains: /0 Franka's
+// Cartesian impedance, /1 robosuite's OSC, /2 libfranka's joint impedance (q_d 0.01 rad off),
+// /3 the CRISP-style clip layer; /4 the pose stiffness law behind the Franka robot interface
+// (RateLimited on the command without gravity, the 100 Hz low-pass, limitRate, the events).
+void BM_Panda_Baseline_Tick(benchmark::State& s) {
+  namespace bl = ictl::baselines;
+  const Vec7 T = ictl::chains::panda_torque_limits();
+  const Vec7 q0 = q7s[0];
+  const bl::FrankaCartesianImpedance<Panda> b1(
+      panda(), bl::FrankaCartesianImpedance<Panda>::franka_ros(q0, T));
+  const bl::OperationalSpaceControl<Panda> b2(panda(),
+                                              bl::OperationalSpaceControl<Panda>::robosuite(q0, T));
+  const bl::JointImpedance<Panda> b3(panda(), bl::JointImpedance<Panda>::libfranka());
+  const bl::ClipLayer<Panda> b4(panda(), bl::ClipLayer<Panda>::crisp(q0, T));
+  PandaPoseStiffness::RotationGains rg;
+  rg.K_R = 30;
+  rg.K_W = 2;
+  const PandaPoseStiffness law(panda(), panda_stiffness().gains(),
+                               {Sat(2.7, 3), Sat(2.7, 3), Sat(2.7, 3)}, {SatD(1), SatD(1), SatD(1)},
+                               rg, Sat(2.7, 3), SatD(1));
+  using Sent = ictl::GravityByRobot<PandaPoseStiffness, Panda>;
+  using Limited = ictl::RateLimited<Sent>;
+  ictl::RobotInterfaceSettings<double, 7> rs;
+  rs.limit_rate = true;
+  rs.torque_limits = T;
+  const ictl::RobotTorqueInterface<Limited, Panda> robot(
+      Limited(Sent(law, panda()), Vec7::Constant(1000), 1e-3), panda(), rs);
+  const Eigen::Quaterniond q_d(Eigen::AngleAxisd(0.2, Vec3(0, 1, 0)).toRotationMatrix() *
+                               panda().orientation(panda().workspace(q7s[0])));
+  std::array<PandaPoseStiffness::MeasurementType, kStates> m;
+  std::array<PandaPoseStiffness::Reference, kStates> r;
+  std::array<bl::JointReference<double, 7>, kStates> rj;
+  for (int k = 0; k < kStates; ++k) {
+    m[k].q = q7s[k];
+    m[k].qd = 0.2 * qd7s[k];
+    m[k].x = panda().position(panda().workspace(q7s[k]));
+    r[k].x = m[k].x + Vec3(0.01, -0.02, 0.005);
+    r[k].q_d = q_d;
+    rj[k].q_d = q7s[k] + Vec7::Constant(0.01);
+  }
+  auto s1 = b1.initial_state(m[0]);
+  Vec7 s3 = Vec7::Zero(), s4 = Vec7::Zero();
+  auto s5 = robot.initial_state(m[0]);
+  switch (s.range(0)) {
+    case 0:
+      timed(s, [&](int k) { benchmark::DoNotOptimize(ictl::step(b1, m[k], r[k], s1, 1e-3)); });
+      break;
+    case 1:
+      timed(s, [&](int k) { benchmark::DoNotOptimize(b2.evaluate(m[k], r[k], {})); });
+      break;
+    case 2:
+      timed(s, [&](int k) { benchmark::DoNotOptimize(ictl::step(b3, m[k], rj[k], s3, 1e-3)); });
+      break;
+    case 3:
+      timed(s, [&](int k) { benchmark::DoNotOptimize(ictl::step(b4, m[k], r[k], s4, 1e-3)); });
+      break;
+    default:
+      timed(s, [&](int k) { benchmark::DoNotOptimize(ictl::step(robot, m[k], r[k], s5, 1e-3)); });
+  }
+}
+BENCHMARK(BM_Panda_Baseline_Tick)->DenseRange(0, 4);
+
 // The adaptive law's whole evaluation on the Panda (the tool offset and the 70 inertial parameters
 // adapted, qdd filtered, the posture term on): on the position (m = 3) and on the pose (m = 6),
 // the same states, 1 cm and 0.2 rad off, 5 N on the tool.

@@ -17,11 +17,11 @@
 #include "ictl/models/scara.hpp"
 #include "ictl/models/two_link_arm.hpp"
 
-#include "ictl/saturation/functions.hpp"
 #include "ictl/baselines/clip_layer.hpp"
 #include "ictl/baselines/franka_cartesian_impedance.hpp"
 #include "ictl/baselines/joint_impedance.hpp"
 #include "ictl/baselines/operational_space.hpp"
+#include "ictl/saturation/functions.hpp"
 
 #include "ictl/controllers/adaptive_impedance.hpp"
 #include "ictl/controllers/fixed_period.hpp"

@@ -37,6 +37,7 @@ def main():
     table = sweep.execute(specs, workers=a.workers, scheduler=a.scheduler, progress=True)
     for r in table.rows:
         r["class"] = ictl.stress_class(r)
+    table = sweep.Table(table.rows)  # with the new column
     table.to_csv(f"{a.out}/arena_stress.csv")
     runs = [(c, t) for c in comparison.CONTROLLERS for t in comparison.tunings(c)]
     cols = 4

@@ -69,7 +69,9 @@ class ClipLayer {
     return g;
   }
 
-  /// \param model the arm (its J, R, C qd and joint limits)
+  /// \param model  the arm (its J, R, C qd and joint limits)
+  /// \param gains  every field set (crisp())
+  /// \param period the tick evaluate() describes [s]
   /// \throws std::invalid_argument naming an unset or invalid gain
   ClipLayer(const Model& model, const Gains& gains, Scalar period = Scalar(1e-3))
       : model_(model), g_(gains), period_(period) {

@@ -58,6 +58,9 @@ class JointImpedance {
     return g;
   }
 
+  /// \param model  the arm (its C qd)
+  /// \param gains  every field set (libfranka())
+  /// \param period the tick evaluate() describes [s]
   /// \throws std::invalid_argument naming an unset or invalid gain
   JointImpedance(const Model& model, const Gains& gains, Scalar period = Scalar(1e-3))
       : model_(model), g_(gains), period_(period) {

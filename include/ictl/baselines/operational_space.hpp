@@ -75,6 +75,7 @@ class OperationalSpaceControl {
   }
 
   /// \param model the arm whose M, C qd, g and J the law uses (the robot's model)
+  /// \param gains every field set (robosuite())
   /// \throws std::invalid_argument naming an unset or invalid gain
   OperationalSpaceControl(const Model& model, const Gains& gains) : model_(model), g_(gains) {
     constexpr const char* where = "ictl::baselines::OperationalSpaceControl";

@@ -53,6 +53,8 @@ class GravityByRobot {
     JointVector u_law = JointVector::Zero();  ///< the law's command before its clip, less g_r
   };
 
+  /// \param controller the law (its command includes g(q))
+  /// \param robot      the robot's model, whose gravity(ws) the robot adds
   GravityByRobot(const Controller& controller, const RobotModel& robot)
       : inner_(controller), robot_(robot) {}
 

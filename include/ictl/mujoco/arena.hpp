@@ -15,6 +15,8 @@ class ArenaPlant {
  public:
   using Vec7 = Vector<double, 7>;
 
+  /// \param mjcf_file the Panda with its tool (models/mjcf/panda_tool.xml)
+  /// \param s         the scene's setup: its payload, rotor inertia, table and q0
   /// \throws std::invalid_argument when the file has no body "panda_payload" or site "tool_tip", or
   ///         its timestep is not 0.1 ms
   ArenaPlant(const std::string& mjcf_file, const scenarios::ArenaSetup& s)

@@ -277,15 +277,17 @@ struct ArenaSetup {
                          const ArenaNominal& nominal = ArenaNominal()) {
     ChainDescription known = models.with_tool;
     for (ChainJoint& j : known.joints) {
-      j.armature = nominal.armature;
+      if (j.kind != JointKind::fixed) {
+        j.armature = nominal.armature;
+      }
     }
     ChainDescription with_payload = known;
     if (scene.payload > 0) {
-      ChainBody p;
+      ChainBody p;  // a point mass
       p.name = "arena_payload";
       p.mass = scene.payload;
-      with_payload.bodies.back() = ictl::detail::merge_bodies(
-          with_payload.bodies.back(), p, Eigen::Matrix3d::Identity(), payload_point(known));
+      with_payload =
+          ictl::with_payload(known, p, Eigen::Matrix3d::Identity(), payload_point(known));
     }
     const PandaChain model = detail::panda_chain(known);
     const PandaChain plant =
