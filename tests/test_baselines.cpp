@@ -272,7 +272,8 @@ TEST(ClipLayer, ClipsTheErrorRepelsFromLimitsClampsAndClips) {
 // A controller sending a set command, without gravity (the robot adds it).
 struct SetCommand {
   using Scalar = double;
-  static constexpr int N = 7, M = 3, kStateSize = 0;
+  static constexpr int N = 7, kStateSize = 0;
+  [[maybe_unused]] static constexpr int M = 3;  // read by the interface's template
   static constexpr bool kGravityByRobot = true;
   using State = Eigen::Matrix<double, 0, 1>;
   using MeasurementType = Meas;

@@ -382,6 +382,44 @@ TEST(Arena, AnUnknownPayloadIsWhereTheBoundCosts) {
   EXPECT_LT(franka, 0.08);
 }
 
+// The table 2 cm higher than assumed: the stiffness law's force stays at what it was designed for
+// (4.52 N for SPD against 4.55 N; 3.16 N for SP-SD, held back by the joints' Coulomb friction),
+// while the linear laws at the same stiffness press 2 cm harder (Franka's example +18 N, OSC
+// +22 N, measured).
+TEST(Arena, ATableHigherThanAssumedLeavesTheStiffnessLawsForceBounded) {
+  using C = sc::ArenaController;
+  const auto m = sc::ArenaTuning::matched;
+  EXPECT_LT(std::abs(arena_run("press_high", 3.0, C::ss_spd, m).force_error), 0.5);
+  const double spsd = arena_run("press_high", 3.0, C::ss_spsd, m).force_error;
+  EXPECT_LT(spsd, 0.0);
+  EXPECT_GT(spsd, -3.0);
+  EXPECT_GT(arena_run("press_high", 3.0, C::franka_ci, m).force_error, 10.0);
+  EXPECT_GT(arena_run("press_high", 3.0, C::osc, m).force_error, 10.0);
+}
+
+// Where the library's adaptive law fails (docs/comparison.md, "Reading"): at an impact on the
+// 10^4 N/m table its contact loop is unstable (1.6 kN peak at 0.25 m/s, measured), where Franka's
+// example at the same stiffness peaks at 10.5 N.
+TEST(Arena, TheAdaptiveLawsContactIsUnstableAtAnImpact) {
+  using C = sc::ArenaController;
+  const auto m = sc::ArenaTuning::matched;
+  const auto ai = arena_run("impact_025", 2.0, C::ai, m);
+  EXPECT_GT(ai.force_peak, 500);
+  EXPECT_GT(ai.max_u_over_T, 10);
+  EXPECT_LT(arena_run("impact_025", 2.0, C::franka_ci, m).force_peak, 30);
+}
+
+// Where the baselines track better: [SS]'s laws are set-point laws with a bounded damping force,
+// so on the 16 cm/s circle SP-SD lags (74 mm rms over the first 3 s, measured), OSC at the matched
+// stiffness follows to 12 mm and the adaptive law, with its feedforward, to 0.2 mm.
+TEST(Arena, OnTheCircleTheSetPointLawLagsTheTrackingLaws) {
+  using C = sc::ArenaController;
+  const auto m = sc::ArenaTuning::matched;
+  EXPECT_GT(arena_run("tracking", 3.0, C::ss_spsd, m).pose_rms, 0.04);
+  EXPECT_LT(arena_run("tracking", 3.0, C::osc, m).pose_rms, 0.025);
+  EXPECT_LT(arena_run("tracking", 3.0, C::ai, m).pose_rms, 0.002);
+}
+
 #ifdef ICTL_HAVE_MUJOCO
 // The comparison's MuJoCo plant (mujoco/arena.hpp: the rotor inertia and the payload written into
 // the model) runs the same physics as the library's: the press on the high table agrees to 0.01 N
