@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -491,6 +492,142 @@ TEST(Baselines, RejectUnsetAndInvalidGainsByName) {
   B4::Gains g4 = B4::crisp(ready(), T);
   g4.limit_band = ictl::detail::unset<double>();
   EXPECT_REJECTED(B4(panda(), g4), "limit_band");
+}
+
+// Every new setting of the real-time path, at NaN, Inf, 0, a negative and a huge value: rejected by
+// name at construction, or (Inf where it means "none", a huge cut-off) accepted with that meaning.
+TEST(Baselines, RejectNonFiniteZeroAndNegativeSettingsAndAcceptTheirOffValues) {
+  using B1 = bl::FrankaCartesianImpedance<Panda>;
+  using B2 = bl::OperationalSpaceControl<Panda>;
+  using B3 = bl::JointImpedance<Panda>;
+  using B4 = bl::ClipLayer<Panda>;
+  const Vec7 T = ictl::chains::panda_torque_limits();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double bad : {nan, inf}) {
+    B1::Gains g = B1::franka_ros(ready(), T);
+    g.K(0) = bad;
+    EXPECT_REJECTED(B1(panda(), g), "K");
+    g = B1::franka_ros(ready(), T);
+    g.q_n(2) = bad;
+    EXPECT_REJECTED(B1(panda(), g), "q_n");
+    B2::Gains g2 = B2::robosuite(ready(), T);
+    g2.kd(5) = bad;
+    EXPECT_REJECTED(B2(panda(), g2), "kd");
+    g2 = B2::robosuite(ready(), T);
+    g2.eigen_floor = bad;
+    EXPECT_REJECTED(B2(panda(), g2), "eigen_floor");
+    B4::Gains g4 = B4::crisp(ready(), T);
+    g4.T(3) = bad;  // the clip layer's clip must be a number
+    EXPECT_REJECTED(B4(panda(), g4), "T");
+    g4 = B4::crisp(ready(), T);
+    g4.error_clip_rotation = bad;
+    EXPECT_REJECTED(B4(panda(), g4), "error_clip_rotation");
+  }
+  for (const double bad : {nan, 0.0, -1.0}) {
+    B1::Gains g = B1::franka_ros(ready(), T);
+    g.delta_tau_max = bad;
+    EXPECT_REJECTED(B1(panda(), g), "delta_tau_max");
+    g = B1::franka_ros(ready(), T);
+    g.lambda = bad;
+    EXPECT_REJECTED(B1(panda(), g), "lambda");
+    g = B1::franka_ros(ready(), T);
+    g.T(6) = bad;
+    EXPECT_REJECTED(B1(panda(), g), "T[7]");
+    B3::Gains g3 = B3::libfranka();
+    g3.max_step = bad;
+    EXPECT_REJECTED(B3(panda(), g3), "max_step");
+    EXPECT_REJECTED(B3(panda(), B3::libfranka(), bad), "period");
+  }
+  EXPECT_REJECTED(B3(panda(), B3::libfranka(), 2.0), "period");  // beyond longest_period
+  B1::Gains g = B1::franka_ros(ready(), T);
+  g.target_filter = 1.5;
+  EXPECT_REJECTED(B1(panda(), g), "target_filter");
+  g.target_filter = nan;
+  EXPECT_REJECTED(B1(panda(), g), "target_filter");
+  g = B1::franka_ros(ready(), T);
+  g.D(0) = -1;
+  EXPECT_REJECTED(B1(panda(), g), "D[1]");
+  // Inf as "none": no rate clamp, no effort clamp; huge gains are numbers like any other.
+  EXPECT_NO_THROW(B1(panda(), B1::franka_ros2(ready())));
+  B3::Gains g3 = B3::libfranka();
+  g3.max_step = inf;
+  g3.K.setConstant(1e12);
+  EXPECT_NO_THROW(B3(panda(), g3));
+}
+
+TEST(RobotInterface, RejectsInvalidSettingsByNameAndAHugeCutoffMeansNoFilter) {
+  Vec7 command = Vec7::Zero();
+  const SetCommand c{&command};
+  using I = ictl::RobotTorqueInterface<SetCommand, Panda>;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  ictl::RobotInterfaceSettings<double, 7> good;
+  good.torque_limits = ictl::chains::panda_torque_limits();
+  EXPECT_REJECTED(I(c, panda(), ictl::RobotInterfaceSettings<double, 7>()), "torque_limits");
+  for (const double bad : {nan, inf, 0.0, -1.0}) {
+    auto s = good;
+    s.cutoff_frequency = bad;
+    EXPECT_REJECTED(I(c, panda(), s), "cutoff_frequency");
+    s = good;
+    s.max_rate(2) = bad;
+    EXPECT_REJECTED(I(c, panda(), s), "max_rate");
+    s = good;
+    s.torque_limits(4) = bad;
+    EXPECT_REJECTED(I(c, panda(), s), "torque_limits");
+    s = good;
+    s.dt = bad;
+    EXPECT_REJECTED(I(c, panda(), s), "dt");
+  }
+  auto s = good;
+  s.dt = 2.0;
+  EXPECT_REJECTED(I(c, panda(), s), "dt");
+  s = good;
+  s.cutoff_frequency = 1e12;
+  EXPECT_EQ(I(c, panda(), s).filter_gain(), 1.0);
+  // A tick of NaN length: the controller's own policy (invalid_period), the command still finite.
+  const I robot(c, panda(), good);
+  const Case k = hand_built(4);
+  auto st = robot.initial_state(k.m);
+  command.setConstant(0.5);
+  const auto out = robot.tick(k.m, k.ref, st, nan);
+  EXPECT_EQ(out.status, ictl::ControlStatus::invalid_period);
+  EXPECT_TRUE(out.u.allFinite());
+}
+
+// A faulty reading (NaN joint velocity): every baseline holds its last command (OSC, without a
+// state, sends gravity compensation alone) with status non_finite, never a NaN.
+TEST(Baselines, AFaultyReadingHoldsTheLastCommand) {
+  using B1 = bl::FrankaCartesianImpedance<Panda>;
+  using B2 = bl::OperationalSpaceControl<Panda>;
+  using B3 = bl::JointImpedance<Panda>;
+  using B4 = bl::ClipLayer<Panda>;
+  const Vec7 T = ictl::chains::panda_torque_limits();
+  Case c = hand_built(6);
+  c.m.qd(3) = std::numeric_limits<double>::quiet_NaN();
+  const Vec7 last = Vec7::Constant(0.7);
+  const B1 b1(panda(), B1::franka_ros(ready(), T));
+  auto s1 = b1.initial_state(c.m);
+  s1.head<7>() = last;
+  const auto o1 = b1.tick(c.m, c.ref, s1, 1e-3);
+  EXPECT_EQ(o1.status, ictl::ControlStatus::non_finite);
+  EXPECT_EQ(o1.u, last);
+  const B3 b3(panda(), B3::libfranka());
+  B3::State s3 = last;
+  B3::Reference r3;
+  r3.q_d = ready();
+  const auto o3 = b3.tick(c.m, r3, s3, 1e-3);
+  EXPECT_EQ(o3.status, ictl::ControlStatus::non_finite);
+  EXPECT_EQ(o3.u, last);
+  const B4 b4(panda(), B4::crisp(ready(), T));
+  B4::State s4 = last;
+  const auto o4 = b4.tick(c.m, c.ref, s4, 1e-3);
+  EXPECT_EQ(o4.status, ictl::ControlStatus::non_finite);
+  EXPECT_EQ(o4.u, last);
+  const B2 b2(panda(), B2::robosuite(ready(), T));
+  const auto o2 = b2.evaluate(c.m, c.ref, B2::State());
+  EXPECT_EQ(o2.status, ictl::ControlStatus::non_finite);
+  EXPECT_LT((o2.u - panda().gravity(panda().workspace(c.m.q))).norm(), 1e-12);
 }
 
 TEST(Baselines, TickWithoutAllocating) {

@@ -5,8 +5,6 @@
 
 #ifdef ICTL_HAVE_URDF
 #include <algorithm>
-#include <map>
-#include <mutex>
 #include <optional>
 
 #include "ictl/scenarios/arena.hpp"
@@ -20,22 +18,6 @@ namespace ictl::python {
 namespace {
 
 namespace sc = scenarios;
-
-const sc::PandaModels& arena_models(const std::string& urdf_dir) {
-  static std::mutex mutex;
-  static std::map<std::string, sc::PandaModels> cache;
-  const std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find(urdf_dir);
-  if (it == cache.end()) {
-    it = cache
-             .emplace(urdf_dir, sc::PandaModels{urdf::load_chain(urdf_dir + "/panda.urdf",
-                                                                 "panda_link0", "panda_link8"),
-                                                urdf::load_chain(urdf_dir + "/panda_tool.urdf",
-                                                                 "panda_link0", "panda_tool_tip")})
-             .first;
-  }
-  return it->second;
-}
 
 template <class E>
 E by_name(const std::string& what, const std::string& name, const std::vector<E>& all,
@@ -131,7 +113,7 @@ void bind_arena(py::module_& m) {
           n.step_rotation *= *step / n.step;  // the orientation's step in proportion
           n.step = *step;
         }
-        const sc::PandaModels& models = arena_models(urdf_dir);
+        const sc::PandaModels& models = panda_models(urdf_dir);
         py::gil_scoped_release nogil;
         const sc::ArenaSetup setup = sc::ArenaSetup::make(*s, models, n);
         if (plant == "builtin") {

@@ -166,3 +166,15 @@ void bind_arm(py::module_& m);
 void bind_arena(py::module_& m);
 
 }  // namespace ictl::python
+
+namespace ictl::scenarios {
+struct PandaModels;
+}  // namespace ictl::scenarios
+
+namespace ictl::python {
+
+/// The Panda and the Panda with its tool from `urdf_dir`, loaded once per directory (panda.cpp;
+/// built with urdfdom only): the Panda scenarios' and the arena's runs share them.
+const scenarios::PandaModels& panda_models(const std::string& urdf_dir);
+
+}  // namespace ictl::python

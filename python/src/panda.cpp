@@ -13,11 +13,10 @@
 
 namespace ictl::python {
 
-namespace {
-
 namespace sc = scenarios;
 
-// The arm and the arm with its tool, loaded once per directory.
+// The arm and the arm with its tool, loaded once per directory (common.hpp; the arena's runs use
+// it too).
 const sc::PandaModels& panda_models(const std::string& urdf_dir) {
   static std::mutex mutex;
   static std::map<std::string, sc::PandaModels> cache;
@@ -33,6 +32,8 @@ const sc::PandaModels& panda_models(const std::string& urdf_dir) {
   }
   return it->second;
 }
+
+namespace {
 
 sc::PandaLoop loop_of(const std::string& loop, const std::optional<sc::SensorLevels>& sensor) {
   if (loop == "continuous") {

@@ -143,17 +143,14 @@ class ClipLayer {
       detail::hold_last(out, last);
       return out;
     }
-    out.u = clamp_step<Scalar, N>(out.u_law, last, JointVector::Constant(g_.max_step))
-                .cwiseMax(-g_.T)
-                .cwiseMin(g_.T);
+    out.u = clamp_and_clip(out.u_law, last, g_.max_step, g_.T);
     s = out.u;
     out.state_dot = (out.u - last) / period_;
     return out;
   }
 
   Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
-    State copy = s;
-    return tick(m, ref, copy, period_);
+    return tick_on_copy(*this, m, ref, s, period_);
   }
 
   template <class Row>

@@ -65,6 +65,24 @@ Vector<Scalar, N> clamp_step(const Vector<Scalar, N>& u, const Vector<Scalar, N>
   return ictl::detail::step_towards(u, last, step);
 }
 
+/// What a clamped baseline sends: its law's command moved at most `step` per joint from the last
+/// one (clamp_step), then clipped to +-T (infinite T: no clip).
+template <typename Scalar, int N>
+Vector<Scalar, N> clamp_and_clip(const Vector<Scalar, N>& u, const Vector<Scalar, N>& last,
+                                 Scalar step, const Vector<Scalar, N>& T) noexcept {
+  return clamp_step<Scalar, N>(u, last, Vector<Scalar, N>::Constant(step)).cwiseMax(-T).cwiseMin(T);
+}
+
+/// evaluate() of a baseline that ticks: a tick of its nominal period on a copy of the state.
+template <class Baseline>
+typename Baseline::Output tick_on_copy(const Baseline& b,
+                                       const typename Baseline::MeasurementType& m,
+                                       const typename Baseline::Reference& ref,
+                                       typename Baseline::State s,
+                                       typename Baseline::Scalar period) noexcept {
+  return b.tick(m, ref, s, period);
+}
+
 /// The geometric Jacobian [J_v; J_w] of a chain's tool point.
 template <class Model>
 Matrix<typename Model::Scalar, 6, Model::kDof> pose_jacobian(

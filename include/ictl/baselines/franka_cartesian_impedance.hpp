@@ -151,9 +151,7 @@ class FrankaCartesianImpedance {
       detail::hold_last(out, last);
       return out;
     }
-    out.u = clamp_step<Scalar, N>(out.u_law, last, JointVector::Constant(g_.delta_tau_max))
-                .cwiseMax(-g_.T)
-                .cwiseMin(g_.T);
+    out.u = clamp_and_clip(out.u_law, last, g_.delta_tau_max, g_.T);
     const State before = s;
     s.template head<N>() = out.u;
     const Scalar a = g_.target_filter;
@@ -165,8 +163,7 @@ class FrankaCartesianImpedance {
 
   /// A tick of the nominal period on an unchanged state.
   Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
-    State copy = s;
-    return tick(m, ref, copy, period_);
+    return tick_on_copy(*this, m, ref, s, period_);
   }
 
   template <class Row>

@@ -102,8 +102,7 @@ class JointImpedance {
   }
 
   Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
-    State copy = s;
-    return tick(m, ref, copy, period_);
+    return tick_on_copy(*this, m, ref, s, period_);
   }
 
   template <class Row>

@@ -51,6 +51,7 @@ class GravityByRobot {
   using State = typename Controller::State;
   struct Output : Controller::Output {
     JointVector u_law = JointVector::Zero();  ///< the law's command before its clip, less g_r
+    JointVector robot_gravity = JointVector::Zero();  ///< g_r(q), subtracted
   };
 
   /// \param controller the law (its command includes g(q))
@@ -64,22 +65,10 @@ class GravityByRobot {
   State initial_state(const MeasurementType& m) const { return inner_.initial_state(m); }
 
   Output tick(const MeasurementType& m, const Reference& ref, State& s, Scalar dt) const noexcept {
-    Output out;
-    auto& base = static_cast<typename Controller::Output&>(out);
-    base = step(inner_, m, ref, s, dt);
-    const JointVector g = robot_.gravity(robot_.workspace(m.q));
-    out.u_law = detail::law_command(base) - g;
-    out.u = base.u - g;
-    return out;
+    return without_gravity(m, step(inner_, m, ref, s, dt));
   }
   Output evaluate(const MeasurementType& m, const Reference& ref, const State& s) const noexcept {
-    Output out;
-    auto& base = static_cast<typename Controller::Output&>(out);
-    base = inner_.evaluate(m, ref, s);
-    const JointVector g = robot_.gravity(robot_.workspace(m.q));
-    out.u_law = detail::law_command(base) - g;
-    out.u = base.u - g;
-    return out;
+    return without_gravity(m, inner_.evaluate(m, ref, s));
   }
   void constrain(State& s) const noexcept {
     if constexpr (detail::has_constrain<Controller, State>::value) {
@@ -92,9 +81,30 @@ class GravityByRobot {
   }
 
  private:
+  Output without_gravity(const MeasurementType& m,
+                         const typename Controller::Output& law) const noexcept {
+    Output out;
+    static_cast<typename Controller::Output&>(out) = law;
+    out.robot_gravity = robot_.gravity(robot_.workspace(m.q));
+    out.u_law = detail::law_command(law) - out.robot_gravity;
+    out.u = law.u - out.robot_gravity;
+    return out;
+  }
+
   Controller inner_;
   RobotModel robot_;
 };
+
+namespace detail {
+
+/// The robot's gravity a GravityByRobot inside a controller already evaluated at this reading.
+template <class T, class = void>
+struct has_robot_gravity : std::false_type {};
+template <class T>
+struct has_robot_gravity<T, std::void_t<decltype(std::declval<const T&>().robot_gravity)>>
+    : std::true_type {};
+
+}  // namespace detail
 
 /// What a robot would stop for, one bit each (RobotTorqueInterface's Output::events).
 enum RobotEvent : std::uint8_t {
@@ -191,7 +201,11 @@ class RobotTorqueInterface {
     base = step(inner_, m, ref, si, dt);
     const JointVector last = s.template segment<N>(NC);
     const JointVector sent_before = s.template tail<N>();
-    out.gravity = robot_.gravity(robot_.workspace(m.q));
+    if constexpr (detail::has_robot_gravity<typename Controller::Output>::value) {
+      out.gravity = base.robot_gravity;  // the same model at the same q: evaluated once
+    } else {
+      out.gravity = robot_.gravity(robot_.workspace(m.q));
+    }
     const JointVector& law = detail::law_command(base);
     out.controller_limited = !(law.array() == base.u.array()).all();
     out.u_demand = law + out.gravity;
